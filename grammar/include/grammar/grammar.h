@@ -1,0 +1,167 @@
+// grammar: the OpenSCAD 2021.01 language as an abstract syntax tree, and the parser that builds it.
+//
+// The AST is immutable once parsed. Nodes are held by shared_ptr because function values made
+// by the interpreter (function literals, closures) keep pointers into it for as long as they
+// live. Every node carries a Location (bison %locations) so diagnostics can name file and line.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace scad::ast {
+
+/// A span in a source file. `file` is the path as it is to be printed in messages
+/// (openscad prints the file name relative to the main file's folder).
+struct Location {
+  std::shared_ptr<const std::string> file;
+  int firstLine = 0, firstColumn = 0, lastLine = 0, lastColumn = 0;
+  const std::string& fileName() const;  // "" when there is no file
+};
+
+struct Expr;
+using ExprPtr = std::shared_ptr<const Expr>;
+
+/// `name = expr` in a scope, a `let`, a `for`, or a call argument (`name` may be empty there).
+struct Assignment {
+  std::string name;
+  ExprPtr expr;  // may be null for a parameter without default
+  Location loc;
+};
+using AssignmentList = std::vector<Assignment>;
+
+enum class ExprKind {
+  Undef,       // undef
+  Bool,        // true / false                          -> boolValue
+  Number,      // 1, 1.5e3                               -> number
+  String,      // "..." (escapes already decoded, UTF-8) -> text
+  Identifier,  // a, $fn                                 -> text
+  Vector,      // [e, e, ...]                            -> operands (elements; may be Lc* nodes)
+  Range,       // [a : b] or [a : s : b]                 -> operands {a, b} or {a, s, b}
+  Unary,       // op e                                   -> op, operands {e}
+  Binary,      // l op r                                 -> op, operands {l, r}
+  Ternary,     // c ? a : b                              -> operands {c, a, b}
+  Call,        // callee(args)                           -> operands {callee}, args
+  Index,       // e[i]                                   -> operands {e, i}
+  Member,      // e.x / e.y / e.z                        -> operands {e}, text = "x"|"y"|"z"
+  Let,         // let(args) body                         -> args, operands {body}
+  Assert,      // assert(args) body                      -> args, operands {body} or {} if none
+  Echo,        // echo(args) body                        -> args, operands {body} or {} if none
+  FunctionLiteral,  // function(params) body             -> args (parameters), operands {body}
+  // List-comprehension elements; they appear only inside a Vector (or nested in each other).
+  LcFor,       // for(args) body                         -> args, operands {body}
+  LcForC,      // for(init; cond; next) body             -> args (init), args2 (next),
+               //                                           operands {cond, body}
+  LcIf,        // if(c) a [else b]                       -> operands {c, a} or {c, a, b}
+  LcEach,      // each e                                 -> operands {e}
+  LcLet,       // let(args) body                         -> args, operands {body}
+};
+
+enum class Op {
+  None,
+  // unary
+  Not, Negate, Plus,
+  // binary
+  Or, And, Equal, NotEqual, Less, LessEqual, Greater, GreaterEqual,
+  Add, Subtract, Multiply, Divide, Modulo, Power,
+};
+
+/// One expression node. A single node type with a kind tag keeps the parser and the
+/// evaluator's switch simple; the comment on ExprKind says which fields each kind uses.
+struct Expr {
+  ExprKind kind = ExprKind::Undef;
+  Op op = Op::None;
+  bool boolValue = false;
+  double number = 0;
+  std::string text;
+  std::vector<ExprPtr> operands;
+  AssignmentList args;
+  AssignmentList args2;
+  Location loc;
+  /// Parenthesised in the source: `(x)` (kept because some printing depends on it).
+  bool parenthesized = false;
+};
+
+struct Scope;
+struct ModuleInstantiation;
+using InstantiationPtr = std::shared_ptr<const ModuleInstantiation>;
+
+/// `name(args) child;` or `name(args) { children }`. `if`/`else` is an instantiation with
+/// name "if", the condition as its only argument, `scope` the then-branch and `elseScope`
+/// the else-branch (null when absent). `for`, `let`, `echo`, `assert`, `intersection_for`,
+/// `children` and every builtin or user module are ordinary instantiations by name.
+struct ModuleInstantiation {
+  std::string name;
+  AssignmentList args;
+  std::shared_ptr<const Scope> scope;      // children; never null (may be empty)
+  std::shared_ptr<const Scope> elseScope;  // only for "if"
+  bool isRoot = false;        // !  modifier
+  bool isHighlight = false;   // #  modifier
+  bool isBackground = false;  // %  modifier
+  // The * modifier removes the instantiation at parse time, as openscad does.
+  Location loc;
+};
+
+struct FunctionDefinition {
+  std::string name;
+  AssignmentList params;  // expr = default value or null
+  ExprPtr body;
+  Location loc;
+};
+
+struct ModuleDefinition {
+  std::string name;
+  AssignmentList params;
+  std::shared_ptr<const Scope> body;
+  Location loc;
+};
+
+/// A block: `{ ... }`, a module body, or a whole file.
+/// Definitions are kept in source order; a later definition of the same name wins.
+struct Scope {
+  AssignmentList assignments;  // in source order, duplicates kept (the interpreter warns)
+  std::vector<std::shared_ptr<const FunctionDefinition>> functions;
+  std::vector<std::shared_ptr<const ModuleDefinition>> modules;
+  std::vector<InstantiationPtr> children;
+};
+
+/// A parsed source file. `include <f>` is substituted by the lexer (its text parsed in place,
+/// locations pointing into the included file); `use <f>` is recorded, resolved to a path.
+struct File {
+  std::string path;  // absolute or as given
+  Scope scope;
+  std::vector<std::string> uses;          // resolved paths of `use <...>`, in order
+  std::vector<std::string> includedFiles;  // resolved paths of files pulled in by include
+};
+
+/// A message the parser produced (parse error, or "Can't open include file" warning).
+struct ParseMessage {
+  enum class Severity { Warning, Error } severity;
+  std::string text;  // the full line as openscad prints it, without the trailing newline
+};
+
+struct ParseResult {
+  std::shared_ptr<File> file;  // null on a syntax error
+  std::vector<ParseMessage> messages;
+};
+
+/// Parses `text` as if it were the content of the file at `path` (used for include/use
+/// resolution and messages). Reentrant: no global state, several parses may run at once.
+/// `libraryPath` is the list of folders searched after the including file's folder
+/// (OpenSCAD's OPENSCADPATH, then its built-in library folder).
+ParseResult parseText(const std::string& text, const std::string& path,
+                      const std::vector<std::string>& libraryPath = {});
+
+/// Reads and parses a file. A missing file is an Error message.
+ParseResult parseFile(const std::string& path, const std::vector<std::string>& libraryPath = {});
+
+/// Resolves an include/use name as openscad does: relative to `fromDir`, then each library
+/// folder in order. Returns "" when not found.
+std::string resolveInclude(const std::string& name, const std::string& fromDir,
+                           const std::vector<std::string>& libraryPath);
+
+/// The library path from the OPENSCADPATH environment variable (':'-separated).
+std::vector<std::string> libraryPathFromEnvironment();
+
+}  // namespace scad::ast

@@ -1,0 +1,43 @@
+// The one reporter for every diagnostic the interpreter prints (ECHO, WARNING, ERROR, TRACE,
+// DEPRECATED), with OpenSCAD 2021.01's texts and location suffix.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "grammar/grammar.h"
+
+namespace scad {
+
+enum class Severity { Echo, Warning, Error, Trace, Deprecated, Plain };
+
+class Log {
+ public:
+  using Sink = std::function<void(Severity, const std::string& line)>;
+  explicit Log(Sink sink) : sink_(std::move(sink)) {}
+
+  /// Emits "<PREFIX>: <text>" (no prefix for Plain). With a location, appends
+  /// " in file <name>, line <n>" as openscad does (the file name relative to the main file's
+  /// folder, see setMainDirectory).
+  void message(Severity s, const std::string& text, const ast::Location* loc = nullptr);
+  void warning(const std::string& text, const ast::Location& loc) {
+    message(Severity::Warning, text, &loc);
+  }
+  void warning(const std::string& text) { message(Severity::Warning, text); }
+  void echo(const std::string& text) { message(Severity::Echo, text); }
+
+  /// The folder of the main .scad file; locations in files under it print relative to it.
+  void setMainDirectory(std::string dir) { mainDir_ = std::move(dir); }
+  /// " in file NAME, line N" for a location (empty for a location without a file).
+  std::string locationSuffix(const ast::Location& loc) const;
+
+  int warningCount() const { return warnings_; }
+  int errorCount() const { return errors_; }
+
+ private:
+  Sink sink_;
+  std::string mainDir_;
+  int warnings_ = 0, errors_ = 0;
+};
+
+}  // namespace scad

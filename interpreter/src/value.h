@@ -1,0 +1,116 @@
+// Values of the OpenSCAD language and their operations, with OpenSCAD 2021.01's rules.
+//
+// A Value is small (a tag, a double, one shared pointer). Strings, vectors and ranges are
+// immutable and shared: copying a Value never copies the elements, which is what makes
+// list-heavy programs fast.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grammar/grammar.h"
+
+namespace scad {
+
+class Value;
+using ValueList = std::vector<Value>;
+class Log;
+class Context;  // the evaluator's lexical environment (see evaluator); closures hold one
+
+struct RangeValue {
+  double begin = 0, step = 1, end = 0;
+  /// Number of values the range yields; 0 when empty or invalid (step 0, wrong sign, nan).
+  /// Returns UINT32_MAX+1 or more as-is; the caller applies OpenSCAD's loop limits.
+  uint64_t numValues() const;
+  double at(uint64_t i) const { return begin + step * double(i); }
+};
+
+/// A function value: a function literal, together with the context it was created in.
+struct FunctionValue {
+  std::shared_ptr<const ast::Expr> literal;  // kind == FunctionLiteral
+  std::shared_ptr<const Context> closure;
+};
+
+enum class ValueType { Undef, Bool, Number, String, Vector, Range, Function };
+
+class Value {
+ public:
+  Value() = default;  // undef
+  static Value undef() { return Value(); }
+  Value(bool b) : type_(ValueType::Bool), num_(b ? 1 : 0) {}
+  Value(double d) : type_(ValueType::Number), num_(d) {}
+  Value(int i) : type_(ValueType::Number), num_(i) {}
+  Value(std::string s);
+  Value(const char* s) : Value(std::string(s)) {}
+  Value(ValueList v);
+  Value(std::shared_ptr<const ValueList> v);
+  Value(RangeValue r);
+  Value(FunctionValue f);
+
+  ValueType type() const { return type_; }
+  bool isUndef() const { return type_ == ValueType::Undef; }
+  bool isBool() const { return type_ == ValueType::Bool; }
+  bool isNumber() const { return type_ == ValueType::Number; }
+  bool isString() const { return type_ == ValueType::String; }
+  bool isVector() const { return type_ == ValueType::Vector; }
+  bool isRange() const { return type_ == ValueType::Range; }
+  bool isFunction() const { return type_ == ValueType::Function; }
+
+  bool toBool() const;  // OpenSCAD truthiness: false for 0, "", [], undef, false, nan? (as 2021.01)
+  double toDouble() const { return num_; }  // only meaningful for Number and Bool
+  /// True and sets `out` when this is a finite or infinite number (not bool).
+  bool getDouble(double& out) const;
+  const std::string& str() const;  // precondition: isString()
+  const ValueList& vec() const;    // precondition: isVector()
+  const std::shared_ptr<const ValueList>& vecPtr() const;
+  const RangeValue& range() const;  // precondition: isRange()
+  const FunctionValue& function() const;
+
+  /// Name of the type as openscad prints it in warnings: "undefined", "bool", "number",
+  /// "string", "vector", "range", "function".
+  const char* typeName() const;
+
+  /// Text as `echo` prints it: strings quoted and escaped, numbers via formatNumber,
+  /// vectors "[1, 2]", ranges "[0 : 1 : 10]", "undef", "true", functions as their literal.
+  std::string toEchoString() const;
+  /// Text as `str()` prints it: like toEchoString but strings are not quoted.
+  std::string toString() const;
+
+  /// Number of code points for strings, elements for vectors; 0 otherwise.
+  size_t length() const;
+
+  bool operator==(const Value& o) const;  // OpenSCAD ==
+  bool operator!=(const Value& o) const { return !(*this == o); }
+
+ private:
+  ValueType type_ = ValueType::Undef;
+  double num_ = 0;
+  std::shared_ptr<const void> ptr_;  // std::string, ValueList, RangeValue or FunctionValue
+};
+
+/// OpenSCAD number formatting (double-conversion, 6 significant digits, "-0" printed as "0",
+/// "inf", "-inf", "nan").
+std::string formatNumber(double d);
+
+/// Operators. Each returns undef for combinations OpenSCAD leaves undefined; when openscad
+/// 2021.01 prints "WARNING: undefined operation (<type> <op> <type>)" for the combination,
+/// they report it through `log` at `loc`.
+Value unaryOp(ast::Op op, const Value& v, Log& log, const ast::Location& loc);
+Value binaryOp(ast::Op op, const Value& a, const Value& b, Log& log, const ast::Location& loc);
+/// v[i]: vector and string indexing (index truncated toward zero), undef out of range.
+Value indexOp(const Value& v, const Value& index, Log& log, const ast::Location& loc);
+/// v.x / v.y / v.z
+Value memberOp(const Value& v, const std::string& member);
+
+/// Degree trigonometry exact at multiples of 30 and 45 degrees, as OpenSCAD's.
+double sin_degrees(double x);
+double cos_degrees(double x);
+double tan_degrees(double x);
+
+/// OpenSCAD's printing of an expression (used for function values and assert messages),
+/// e.g. "function(x, y = 2) ((f(x) % 3) == 1)".
+std::string printExpr(const ast::Expr& e);
+
+}  // namespace scad
