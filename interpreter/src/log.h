@@ -5,15 +5,13 @@
 #include <functional>
 #include <string>
 
-#include "grammar/grammar.h"
+#include "interpreter/interpreter.h"
 
 namespace scad {
 
-enum class Severity { Echo, Warning, Error, Trace, Deprecated, Plain };
-
 class Log {
  public:
-  using Sink = std::function<void(Severity, const std::string& line)>;
+  using Sink = MessageSink;
   explicit Log(Sink sink) : sink_(std::move(sink)) {}
 
   /// Emits "<PREFIX>: <text>" (no prefix for Plain). With a location, appends
