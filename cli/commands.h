@@ -8,11 +8,11 @@ namespace scadform {
 /// `scadform FILE.scad -o OUT ...`: the OpenSCAD-compatible render/export mode.
 int renderCommand(int argc, char** argv);
 
-// Deformation subcommands (cli/deform_commands.cpp); argv[0] is the subcommand name.
-int voxelizeCommand(int argc, char** argv);
-int tetraCommand(int argc, char** argv);
-int weightsCommand(int argc, char** argv);
-int deformCommand(int argc, char** argv);
+// Deformation subcommands; argv[0] is the subcommand name.
+int voxelizeCommand(int argc, char** argv);  // cli/tetra_commands.cpp
+int tetraCommand(int argc, char** argv);     // cli/tetra_commands.cpp
+int weightsCommand(int argc, char** argv);   // cli/weights_commands.cpp
+int deformCommand(int argc, char** argv);    // cli/weights_commands.cpp
 
 // The interactive viewer (cli/view_command.cpp).
 int viewCommand(int argc, char** argv);
