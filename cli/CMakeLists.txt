@@ -6,7 +6,7 @@ target_link_libraries(scadform PRIVATE scad_interpreter)
 foreach(lib scad_csg scad_deform scad_viewer)
   if(TARGET ${lib})
     target_link_libraries(scadform PRIVATE ${lib})
-    string(TOUPPER ${lib} upper)
-    target_compile_definitions(scadform PRIVATE HAVE_${upper}=1)
+
+
   endif()
 endforeach()

@@ -1,20 +1,25 @@
-// The subcommands of the scadform executable. main.cpp only dispatches; each command parses
-// its own arguments and returns the process exit code (0 ok, 1 evaluation/geometry error,
-// 2 bad command line or unreadable input).
+// The subcommands of the scadform executable. main.cpp only dispatches; each command lives in
+// its own file, parses its own arguments and returns the process exit code (0 ok,
+// 1 evaluation/geometry error, 2 bad command line or unreadable input).
+//
+// A subcommand file registers itself with a file-scope
+//   static scadform::Command reg("tetra", tetraCommand);
+// so adding one touches no other file. argv[0] is then the subcommand name.
 #pragma once
 
 namespace scadform {
 
-/// `scadform FILE.scad -o OUT ...`: the OpenSCAD-compatible render/export mode.
+using CommandFn = int (*)(int argc, char** argv);
+
+struct Command {
+  Command(const char* name, CommandFn fn);
+};
+
+/// The registered subcommand with this name, or nullptr.
+CommandFn findCommand(const char* name);
+
+/// `scadform FILE.scad -o OUT ...`: the OpenSCAD-compatible render/export mode
+/// (cli/render_command.cpp), used when argv[1] is not a subcommand.
 int renderCommand(int argc, char** argv);
-
-// Deformation subcommands; argv[0] is the subcommand name.
-int voxelizeCommand(int argc, char** argv);  // cli/tetra_commands.cpp
-int tetraCommand(int argc, char** argv);     // cli/tetra_commands.cpp
-int weightsCommand(int argc, char** argv);   // cli/weights_commands.cpp
-int deformCommand(int argc, char** argv);    // cli/weights_commands.cpp
-
-// The interactive viewer (cli/view_command.cpp).
-int viewCommand(int argc, char** argv);
 
 }  // namespace scadform

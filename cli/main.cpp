@@ -1,20 +1,29 @@
-// scadform: dispatch to the subcommand; the OpenSCAD-compatible mode is the default.
+// scadform: dispatch to a subcommand; the OpenSCAD-compatible mode is the default.
 #include <cstring>
+#include <map>
+#include <string>
 
 #include "commands.h"
 
+namespace scadform {
+namespace {
+std::map<std::string, CommandFn>& registry() {
+  static std::map<std::string, CommandFn> commands;
+  return commands;
+}
+}  // namespace
+
+Command::Command(const char* name, CommandFn fn) { registry()[name] = fn; }
+
+CommandFn findCommand(const char* name) {
+  auto it = registry().find(name);
+  return it == registry().end() ? nullptr : it->second;
+}
+}  // namespace scadform
+
 int main(int argc, char** argv) {
   if (argc > 1) {
-    const char* sub = argv[1];
-#ifdef HAVE_SCAD_DEFORM
-    if (!std::strcmp(sub, "voxelize")) return scadform::voxelizeCommand(argc - 1, argv + 1);
-    if (!std::strcmp(sub, "tetra")) return scadform::tetraCommand(argc - 1, argv + 1);
-    if (!std::strcmp(sub, "weights")) return scadform::weightsCommand(argc - 1, argv + 1);
-    if (!std::strcmp(sub, "deform")) return scadform::deformCommand(argc - 1, argv + 1);
-#endif
-#ifdef HAVE_SCAD_VIEWER
-    if (!std::strcmp(sub, "view")) return scadform::viewCommand(argc - 1, argv + 1);
-#endif
+    if (scadform::CommandFn fn = scadform::findCommand(argv[1])) return fn(argc - 1, argv + 1);
   }
   return scadform::renderCommand(argc, argv);
 }
