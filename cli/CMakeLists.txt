@@ -7,6 +7,5 @@ foreach(lib scad_csg scad_deform scad_viewer)
   if(TARGET ${lib})
     target_link_libraries(scadform PRIVATE ${lib})
 
-
   endif()
 endforeach()

@@ -7,6 +7,10 @@
 // so adding one touches no other file. argv[0] is then the subcommand name.
 #pragma once
 
+#include <string>
+
+#include "interpreter/interpreter.h"
+
 namespace scadform {
 
 using CommandFn = int (*)(int argc, char** argv);
@@ -21,5 +25,16 @@ CommandFn findCommand(const char* name);
 /// `scadform FILE.scad -o OUT ...`: the OpenSCAD-compatible render/export mode
 /// (cli/render_command.cpp), used when argv[1] is not a subcommand.
 int renderCommand(int argc, char** argv);
+
+/// Geometry export (STL/OFF/OBJ, --summary) is provided by cli/export_geometry.cpp once csg/
+/// exists; it registers itself like a subcommand, so the render mode works without it.
+/// Returns the exit code; writes `outPath` ("-" = stdout) via a temporary and a rename.
+using GeometryExporter = int (*)(const scad::Node& root, const std::string& outPath,
+                                 const std::string& format, bool summary);
+struct GeometryExporterRegistration {
+  explicit GeometryExporterRegistration(GeometryExporter fn);
+};
+/// The registered exporter, or nullptr when the executable was built without csg/.
+GeometryExporter geometryExporter();
 
 }  // namespace scadform

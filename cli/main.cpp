@@ -15,6 +15,18 @@ std::map<std::string, CommandFn>& registry() {
 
 Command::Command(const char* name, CommandFn fn) { registry()[name] = fn; }
 
+namespace {
+GeometryExporter& exporterSlot() {
+  static GeometryExporter exporter = nullptr;
+  return exporter;
+}
+}  // namespace
+
+GeometryExporterRegistration::GeometryExporterRegistration(GeometryExporter fn) {
+  exporterSlot() = fn;
+}
+GeometryExporter geometryExporter() { return exporterSlot(); }
+
 CommandFn findCommand(const char* name) {
   auto it = registry().find(name);
   return it == registry().end() ? nullptr : it->second;
