@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 
 #include "interpreter/interpreter.h"
@@ -26,6 +27,14 @@ class Log {
 
   /// The folder of the main .scad file; locations in files under it print relative to it.
   void setMainDirectory(std::string dir) { mainDir_ = std::move(dir); }
+  /// Locations in the file `path` print relative to `dir` instead of the main folder. openscad
+  /// prints locations in a `use`d library (and files it includes) relative to that library's
+  /// own folder.
+  void setFileDirectory(const std::string& path, std::string dir) {
+    fileDirs_[path] = std::move(dir);
+  }
+  /// The file name as messages print it (see above).
+  std::string displayName(const std::string& path) const;
   /// " in file NAME, line N" for a location (empty for a location without a file).
   std::string locationSuffix(const ast::Location& loc) const;
 
@@ -35,6 +44,7 @@ class Log {
  private:
   Sink sink_;
   std::string mainDir_;
+  std::map<std::string, std::string> fileDirs_;
   int warnings_ = 0, errors_ = 0;
 };
 

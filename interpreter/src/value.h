@@ -21,8 +21,12 @@ class Context;  // the evaluator's lexical environment (see evaluator); closures
 
 struct RangeValue {
   double begin = 0, step = 1, end = 0;
-  /// Number of values the range yields; 0 when empty or invalid (step 0, wrong sign, nan).
-  /// Returns UINT32_MAX+1 or more as-is; the caller applies OpenSCAD's loop limits.
+  /// Number of values the range yields, as openscad 2021.01 counts them: 0 when empty (wrong
+  /// sign of step) or when a bound or the step is nan; 1 when begin == end or the step is
+  /// infinite; UINT32_MAX (4294967295, what openscad reports) when the step is 0 or a bound is
+  /// infinite; otherwise floor((end-begin)/step) + 1, the quotient nudged up by one ulp so
+  /// [0:0.1:0.3] has 4 values. Counts above UINT32_MAX are returned as-is; the caller applies
+  /// OpenSCAD's loop limits.
   uint64_t numValues() const;
   double at(uint64_t i) const { return begin + step * double(i); }
 };
@@ -64,7 +68,8 @@ class Value {
   bool getDouble(double& out) const;
   const std::string& str() const;  // precondition: isString()
   const ValueList& vec() const;    // precondition: isVector()
-  const std::shared_ptr<const ValueList>& vecPtr() const;
+  /// The shared element list (by value: the payload is stored type-erased).
+  std::shared_ptr<const ValueList> vecPtr() const;
   const RangeValue& range() const;  // precondition: isRange()
   const FunctionValue& function() const;
 
@@ -80,6 +85,12 @@ class Value {
 
   /// Number of code points for strings, elements for vectors; 0 otherwise.
   size_t length() const;
+  /// True when the string is pure ASCII (then code point i is byte i). Precondition: isString().
+  bool isAscii() const;
+
+  /// Appends toEchoString() / toString() to `out` (no temporaries for nested vectors).
+  void appendEcho(std::string& out) const;
+  void appendString(std::string& out) const;
 
   bool operator==(const Value& o) const;  // OpenSCAD ==
   bool operator!=(const Value& o) const { return !(*this == o); }
@@ -93,6 +104,12 @@ class Value {
 /// OpenSCAD number formatting (double-conversion, 6 significant digits, "-0" printed as "0",
 /// "inf", "-inf", "nan").
 std::string formatNumber(double d);
+/// formatNumber appended to `out`.
+void appendNumber(std::string& out, double d);
+
+/// Comparison helper used by vectors: `a < b` with openscad's rules. Returns undef and sets
+/// `error` to the warning text when undefined (the caller logs it with a location).
+Value lessThan(const Value& a, const Value& b, std::string& error);
 
 /// Operators. Each returns undef for combinations OpenSCAD leaves undefined; when openscad
 /// 2021.01 prints "WARNING: undefined operation (<type> <op> <type>)" for the combination,
@@ -108,6 +125,13 @@ Value memberOp(const Value& v, const std::string& member);
 double sin_degrees(double x);
 double cos_degrees(double x);
 double tan_degrees(double x);
+
+/// UTF-8 helpers for code-point indexing (invalid bytes count as one code point each).
+size_t utf8Length(const std::string& s);
+/// Byte offset of code point `index` (s.size() when past the end).
+size_t utf8Offset(const std::string& s, size_t index);
+/// Appends the UTF-8 encoding of code point `cp` (precondition: valid scalar value).
+void appendUtf8(std::string& out, uint32_t cp);
 
 /// OpenSCAD's printing of an expression (used for function values and assert messages),
 /// e.g. "function(x, y = 2) ((f(x) % 3) == 1)".

@@ -1,0 +1,309 @@
+// Value: construction, truthiness, equality and printing, with openscad 2021.01's rules.
+#include "value.h"
+
+#include <cmath>
+#include <limits>
+
+namespace scad {
+
+namespace {
+
+// A string payload remembers whether it is pure ASCII, so indexing and len() of the common
+// case are O(1) instead of a UTF-8 walk.
+struct StringPayload {
+  std::string text;
+  size_t codePoints = 0;
+  bool ascii = true;
+  explicit StringPayload(std::string s) : text(std::move(s)) {
+    for (unsigned char c : text) {
+      if (c >= 0x80) ascii = false;
+    }
+    codePoints = ascii ? text.size() : utf8Length(text);
+  }
+};
+
+const std::string& emptyString() {
+  static const std::string empty;
+  return empty;
+}
+
+const std::shared_ptr<const ValueList>& emptyList() {
+  static const std::shared_ptr<const ValueList> empty = std::make_shared<const ValueList>();
+  return empty;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// UTF-8
+
+size_t utf8Length(const std::string& s) {
+  size_t n = 0;
+  for (unsigned char c : s) {
+    if ((c & 0xC0) != 0x80) ++n;
+  }
+  return n;
+}
+
+size_t utf8Offset(const std::string& s, size_t index) {
+  size_t n = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80) {
+      if (n == index) return i;
+      ++n;
+    }
+  }
+  return s.size();
+}
+
+void appendUtf8(std::string& out, uint32_t cp) {
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ranges
+
+uint64_t RangeValue::numValues() const {
+  if (std::isnan(begin) || std::isnan(step) || std::isnan(end)) return 0;
+  if (step < 0 ? begin < end : begin > end) return 0;
+  if (begin == end || std::isinf(step)) return 1;
+  const uint64_t uint32Max = std::numeric_limits<uint32_t>::max();
+  if (std::isinf(begin) || std::isinf(end) || step == 0) return uint32Max;
+  // A quotient just below a whole number (0.3 / 0.1 = 2.9999999999999996) counts as that
+  // number, as in openscad.
+  double steps =
+      std::floor(std::nextafter((end - begin) / step, std::numeric_limits<double>::infinity()));
+  if (steps >= 1.8e19) return std::numeric_limits<uint64_t>::max();
+  return static_cast<uint64_t>(steps) + 1;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Construction and access
+
+Value::Value(std::string s)
+    : type_(ValueType::String), ptr_(std::make_shared<const StringPayload>(std::move(s))) {}
+
+Value::Value(ValueList v) : type_(ValueType::Vector) {
+  if (v.empty()) {
+    ptr_ = emptyList();
+  } else {
+    ptr_ = std::make_shared<const ValueList>(std::move(v));
+  }
+}
+
+Value::Value(std::shared_ptr<const ValueList> v) : type_(ValueType::Vector) {
+  if (v) {
+    ptr_ = std::move(v);
+  } else {
+    ptr_ = emptyList();
+  }
+}
+
+Value::Value(RangeValue r) : type_(ValueType::Range), ptr_(std::make_shared<const RangeValue>(r)) {}
+
+Value::Value(FunctionValue f)
+    : type_(ValueType::Function), ptr_(std::make_shared<const FunctionValue>(std::move(f))) {}
+
+const std::string& Value::str() const {
+  if (type_ != ValueType::String) return emptyString();
+  return static_cast<const StringPayload*>(ptr_.get())->text;
+}
+
+bool Value::isAscii() const {
+  if (type_ != ValueType::String) return true;
+  return static_cast<const StringPayload*>(ptr_.get())->ascii;
+}
+
+const ValueList& Value::vec() const {
+  if (type_ != ValueType::Vector) return *emptyList();
+  return *static_cast<const ValueList*>(ptr_.get());
+}
+
+std::shared_ptr<const ValueList> Value::vecPtr() const {
+  if (type_ != ValueType::Vector) return emptyList();
+  return std::static_pointer_cast<const ValueList>(ptr_);
+}
+
+const RangeValue& Value::range() const {
+  static const RangeValue none{};
+  if (type_ != ValueType::Range) return none;
+  return *static_cast<const RangeValue*>(ptr_.get());
+}
+
+const FunctionValue& Value::function() const {
+  static const FunctionValue none{};
+  if (type_ != ValueType::Function) return none;
+  return *static_cast<const FunctionValue*>(ptr_.get());
+}
+
+bool Value::getDouble(double& out) const {
+  if (type_ != ValueType::Number) return false;
+  out = num_;
+  return true;
+}
+
+bool Value::toBool() const {
+  switch (type_) {
+    case ValueType::Undef:
+      return false;
+    case ValueType::Bool:
+    case ValueType::Number:
+      return num_ != 0;  // nan is true, as in openscad
+    case ValueType::String:
+      return !str().empty();
+    case ValueType::Vector:
+      return !vec().empty();
+    case ValueType::Range:
+    case ValueType::Function:
+      return true;
+  }
+  return false;
+}
+
+const char* Value::typeName() const {
+  switch (type_) {
+    case ValueType::Undef:
+      return "undefined";
+    case ValueType::Bool:
+      return "bool";
+    case ValueType::Number:
+      return "number";
+    case ValueType::String:
+      return "string";
+    case ValueType::Vector:
+      return "vector";
+    case ValueType::Range:
+      return "range";
+    case ValueType::Function:
+      return "function";
+  }
+  return "undefined";
+}
+
+size_t Value::length() const {
+  if (type_ == ValueType::String) return static_cast<const StringPayload*>(ptr_.get())->codePoints;
+  if (type_ == ValueType::Vector) return vec().size();
+  return 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Printing
+
+void Value::appendEcho(std::string& out) const {
+  switch (type_) {
+    case ValueType::Undef:
+      out += "undef";
+      return;
+    case ValueType::Bool:
+      out += num_ != 0 ? "true" : "false";
+      return;
+    case ValueType::Number:
+      appendNumber(out, num_);
+      return;
+    case ValueType::String:
+      // openscad quotes strings but does not escape their content.
+      out += '"';
+      out += str();
+      out += '"';
+      return;
+    case ValueType::Vector: {
+      out += '[';
+      bool first = true;
+      for (const Value& e : vec()) {
+        if (!first) out += ", ";
+        first = false;
+        e.appendEcho(out);
+      }
+      out += ']';
+      return;
+    }
+    case ValueType::Range: {
+      const RangeValue& r = range();
+      out += '[';
+      appendNumber(out, r.begin);
+      out += " : ";
+      appendNumber(out, r.step);
+      out += " : ";
+      appendNumber(out, r.end);
+      out += ']';
+      return;
+    }
+    case ValueType::Function: {
+      const FunctionValue& f = function();
+      if (f.literal) out += printExpr(*f.literal);
+      return;
+    }
+  }
+}
+
+void Value::appendString(std::string& out) const {
+  if (type_ == ValueType::String) {
+    out += str();
+  } else {
+    appendEcho(out);
+  }
+}
+
+std::string Value::toEchoString() const {
+  std::string out;
+  appendEcho(out);
+  return out;
+}
+
+std::string Value::toString() const {
+  if (type_ == ValueType::String) return str();
+  std::string out;
+  appendEcho(out);
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Equality
+
+bool Value::operator==(const Value& o) const {
+  if (type_ != o.type_) return false;
+  switch (type_) {
+    case ValueType::Undef:
+      return true;
+    case ValueType::Bool:
+    case ValueType::Number:
+      return num_ == o.num_;
+    case ValueType::String:
+      return ptr_ == o.ptr_ || str() == o.str();
+    case ValueType::Vector: {
+      const ValueList& a = vec();
+      const ValueList& b = o.vec();
+      if (a.size() != b.size()) return false;
+      for (size_t i = 0; i < a.size(); ++i) {
+        if (!(a[i] == b[i])) return false;
+      }
+      return true;
+    }
+    case ValueType::Range: {
+      const RangeValue& a = range();
+      const RangeValue& b = o.range();
+      return a.begin == b.begin && a.step == b.step && a.end == b.end;
+    }
+    case ValueType::Function:
+      // The same function value (an alias of one literal evaluation) is equal to itself;
+      // two evaluations of a literal are different functions.
+      return ptr_ == o.ptr_;
+  }
+  return false;
+}
+
+}  // namespace scad
