@@ -1,0 +1,170 @@
+#include "io_util.h"
+
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+namespace deform {
+namespace io {
+
+bool readFile(const std::string& path, std::string& text, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = path + ": cannot open file: " + std::strerror(errno);
+    return false;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) {
+    error = path + ": read error";
+    return false;
+  }
+  text = ss.str();
+  return true;
+}
+
+std::string extension(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string e = path.substr(dot);
+  for (char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+Tokens::Tokens(const std::string& path, const std::string& text, char comment) : path_(path) {
+  int line = 1;
+  size_t i = 0, n = text.size();
+  while (i < n) {
+    char c = text[i];
+    if (c == '\n') {
+      ++line;
+      ++i;
+    } else if (comment && c == comment) {
+      while (i < n && text[i] != '\n') ++i;
+    } else if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+    } else {
+      size_t j = i;
+      while (j < n && !std::isspace(static_cast<unsigned char>(text[j])) &&
+             !(comment && text[j] == comment))
+        ++j;
+      toks_.push_back({text.substr(i, j - i), line});
+      i = j;
+    }
+  }
+}
+
+int Tokens::line() const {
+  if (toks_.empty()) return 1;
+  return pos_ < toks_.size() ? toks_[pos_].line : toks_.back().line;
+}
+
+bool parseDouble(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size()) return false;
+  return std::isfinite(v);
+}
+
+bool parseInt(const std::string& s, long long& v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtoll(s.c_str(), &end, 10);
+  return end == s.c_str() + s.size() && errno == 0;
+}
+
+bool Tokens::number(double& v, std::string& error, const char* what) {
+  if (done()) {
+    error = where() + ": unexpected end of file, expected " + what;
+    return false;
+  }
+  if (!parseDouble(toks_[pos_].text, v)) {
+    error = where() + ": expected " + what + " (a finite number), got '" + toks_[pos_].text + "'";
+    return false;
+  }
+  ++pos_;
+  return true;
+}
+
+bool Tokens::integer(long long& v, std::string& error, const char* what) {
+  if (done()) {
+    error = where() + ": unexpected end of file, expected " + what;
+    return false;
+  }
+  if (!parseInt(toks_[pos_].text, v)) {
+    error = where() + ": expected " + what + " (an integer), got '" + toks_[pos_].text + "'";
+    return false;
+  }
+  ++pos_;
+  return true;
+}
+
+bool Tokens::word(std::string& w, std::string& error, const char* what) {
+  if (done()) {
+    error = where() + ": unexpected end of file, expected " + what;
+    return false;
+  }
+  w = toks_[pos_++].text;
+  return true;
+}
+
+OutFile::OutFile(const std::string& path, bool binary) : path_(path) {
+  if (path == "-") {
+    toStdout_ = true;
+    stdoutStream_ = &std::cout;
+    ok_ = true;
+    return;
+  }
+  tmp_ = path + ".tmp." + std::to_string(::getpid());
+  file_.open(tmp_, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
+  if (!file_) {
+    error_ = path + ": cannot write file: " + std::strerror(errno);
+    return;
+  }
+  file_.precision(17);
+  ok_ = true;
+}
+
+OutFile::~OutFile() {
+  if (!toStdout_ && !committed_ && !tmp_.empty()) {
+    if (file_.is_open()) file_.close();
+    std::remove(tmp_.c_str());
+  }
+}
+
+bool OutFile::commit(std::string& error) {
+  if (!ok_) {
+    error = error_;
+    return false;
+  }
+  if (toStdout_) {
+    std::cout.flush();
+    committed_ = true;
+    return true;
+  }
+  file_.flush();
+  bool good = bool(file_);
+  file_.close();
+  if (!good) {
+    error = path_ + ": write error";
+    return false;
+  }
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    error = path_ + ": cannot rename temporary file: " + std::strerror(errno);
+    return false;
+  }
+  committed_ = true;
+  return true;
+}
+
+}  // namespace io
+}  // namespace deform

@@ -1,0 +1,13 @@
+# deform tests. Meshing tests (test_mesh_*.cpp, test_voxel*.cpp, test_tetgen*.cpp, CLI scripts
+# *_cli.sh) belong to the meshing engineer; the weights engineer appends theirs below.
+# Tests that read ../shared skip (GTEST_SKIP) when SCADFORM_SHARED_DIR does not exist.
+file(GLOB deform_mesh_tests CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_mesh_*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_voxel*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_tetgen*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_surface*.cpp)
+add_executable(deform_mesh_tests ${deform_mesh_tests})
+target_link_libraries(deform_mesh_tests PRIVATE scad_deform GTest::gtest_main)
+target_compile_definitions(deform_mesh_tests PRIVATE
+  SCADFORM_SHARED_DIR="${SCADFORM_SHARED_DIR}")
+gtest_discover_tests(deform_mesh_tests DISCOVERY_TIMEOUT 60)
