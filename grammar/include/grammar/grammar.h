@@ -50,21 +50,35 @@ enum class ExprKind {
   Echo,        // echo(args) body                        -> args, operands {body} or {} if none
   FunctionLiteral,  // function(params) body             -> args (parameters), operands {body}
   // List-comprehension elements; they appear only inside a Vector (or nested in each other).
-  LcFor,       // for(args) body                         -> args, operands {body}
-  LcForC,      // for(init; cond; next) body             -> args (init), args2 (next),
-               //                                           operands {cond, body}
-  LcIf,        // if(c) a [else b]                       -> operands {c, a} or {c, a, b}
-  LcEach,      // each e                                 -> operands {e}
-  LcLet,       // let(args) body                         -> args, operands {body}
+  LcFor,   // for(args) body                         -> args, operands {body}
+  LcForC,  // for(init; cond; next) body             -> args (init), args2 (next),
+           //                                           operands {cond, body}
+  LcIf,    // if(c) a [else b]                       -> operands {c, a} or {c, a, b}
+  LcEach,  // each e                                 -> operands {e}
+  LcLet,   // let(args) body                         -> args, operands {body}
 };
 
 enum class Op {
   None,
   // unary
-  Not, Negate, Plus,
+  Not,
+  Negate,
+  Plus,
   // binary
-  Or, And, Equal, NotEqual, Less, LessEqual, Greater, GreaterEqual,
-  Add, Subtract, Multiply, Divide, Modulo, Power,
+  Or,
+  And,
+  Equal,
+  NotEqual,
+  Less,
+  LessEqual,
+  Greater,
+  GreaterEqual,
+  Add,
+  Subtract,
+  Multiply,
+  Divide,
+  Modulo,
+  Power,
 };
 
 /// One expression node. A single node type with a kind tag keeps the parser and the
@@ -96,9 +110,9 @@ struct ModuleInstantiation {
   AssignmentList args;
   std::shared_ptr<const Scope> scope;      // children; never null (may be empty)
   std::shared_ptr<const Scope> elseScope;  // only for "if"
-  bool isRoot = false;        // !  modifier
-  bool isHighlight = false;   // #  modifier
-  bool isBackground = false;  // %  modifier
+  bool isRoot = false;                     // !  modifier
+  bool isHighlight = false;                // #  modifier
+  bool isBackground = false;               // %  modifier
   // The * modifier removes the instantiation at parse time, as openscad does.
   Location loc;
 };
@@ -131,7 +145,7 @@ struct Scope {
 struct File {
   std::string path;  // absolute or as given
   Scope scope;
-  std::vector<std::string> uses;          // resolved paths of `use <...>`, in order
+  std::vector<std::string> uses;           // resolved paths of `use <...>`, in order
   std::vector<std::string> includedFiles;  // resolved paths of files pulled in by include
 };
 
@@ -155,6 +169,20 @@ ParseResult parseText(const std::string& text, const std::string& path,
 
 /// Reads and parses a file. A missing file is an Error message.
 ParseResult parseFile(const std::string& path, const std::vector<std::string>& libraryPath = {});
+
+/// Reads and parses the main file as openscad does: the file's text, then "\n\x03\n" (the
+/// marker openscad puts there), then each command-line assignment (`-D a=1`, given here as
+/// "a=1") followed by ";\n", so line numbers of errors in -D text match openscad's. A missing
+/// file gives "Can't open input file 'PATH'!"; a syntax error appends "Can't parse file
+/// 'PATH'!" (PATH as given) after the parser's error lines, as openscad prints for the main
+/// file only (parseText/parseFile, used for `use`d libraries, do not add that line).
+ParseResult parseMainFile(const std::string& path,
+                          const std::vector<std::string>& commandLineAssignments = {},
+                          const std::vector<std::string>& libraryPath = {});
+
+/// The text parseMainFile parses: `text` + "\n\x03\n" + each assignment + ";\n".
+std::string mainFileText(const std::string& text,
+                         const std::vector<std::string>& commandLineAssignments);
 
 /// Resolves an include/use name as openscad does: relative to `fromDir`, then each library
 /// folder in order. Returns "" when not found.

@@ -1,0 +1,149 @@
+// The public entry points of the grammar library.
+#include "grammar/grammar.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "driver.h"
+#include "file_text.h"
+#include "nodes.h"
+
+namespace fs = std::filesystem;
+
+namespace scad::grammar {
+
+bool readFileText(const std::string& path, std::string& text) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return false;
+  text = ss.str();
+  return true;
+}
+
+void deferredDelete(void* node, void (*destroy)(void*)) {
+  struct Pending {
+    void* node;
+    void (*destroy)(void*);
+  };
+  thread_local std::vector<Pending> pending;
+  thread_local bool running = false;
+  if (running) {
+    pending.push_back({node, destroy});
+    return;
+  }
+  running = true;
+  destroy(node);  // children whose count drops to zero are queued, not destroyed in place
+  while (!pending.empty()) {
+    Pending p = pending.back();
+    pending.pop_back();
+    p.destroy(p.node);
+  }
+  running = false;
+}
+
+}  // namespace scad::grammar
+
+namespace scad::ast {
+
+const std::string& Location::fileName() const {
+  static const std::string empty;
+  return file ? *file : empty;
+}
+
+ParseResult parseText(const std::string& text, const std::string& path,
+                      const std::vector<std::string>& libraryPath) {
+  grammar::Driver driver(path, libraryPath);
+  driver.run(text);
+  ParseResult result;
+  if (!driver.failed) result.file = driver.file;
+  result.messages = std::move(driver.messages);
+  return result;
+}
+
+ParseResult parseFile(const std::string& path, const std::vector<std::string>& libraryPath) {
+  std::string text;
+  if (!grammar::readFileText(path, text)) {
+    ParseResult result;
+    result.messages.push_back(
+        {ParseMessage::Severity::Error, "Can't open input file '" + path + "'!"});
+    return result;
+  }
+  return parseText(text, path, libraryPath);
+}
+
+ParseResult parseMainFile(const std::string& path,
+                          const std::vector<std::string>& commandLineAssignments,
+                          const std::vector<std::string>& libraryPath) {
+  std::string text;
+  if (!grammar::readFileText(path, text)) {
+    ParseResult result;
+    result.messages.push_back(
+        {ParseMessage::Severity::Error, "Can't open input file '" + path + "'!"});
+    return result;
+  }
+  ParseResult result = parseText(mainFileText(text, commandLineAssignments), path, libraryPath);
+  if (!result.file) {
+    result.messages.push_back({ParseMessage::Severity::Error, "Can't parse file '" + path + "'!"});
+  }
+  return result;
+}
+
+std::string mainFileText(const std::string& text,
+                         const std::vector<std::string>& commandLineAssignments) {
+  std::string all = text;
+  all += "\n\x03\n";
+  for (const auto& a : commandLineAssignments) {
+    all += a;
+    all += ";\n";
+  }
+  return all;
+}
+
+std::string resolveInclude(const std::string& name, const std::string& fromDir,
+                           const std::vector<std::string>& libraryPath) {
+  std::error_code ec;
+  auto usable = [&](const fs::path& p) { return fs::is_regular_file(p, ec); };
+  auto normal = [](const fs::path& p) {
+    std::error_code e;
+    fs::path a = fs::absolute(p, e);
+    return (e ? p : a).lexically_normal().string();
+  };
+  fs::path n(name);
+  if (n.is_absolute()) return usable(n) ? normal(n) : std::string();
+  fs::path local = fs::path(fromDir) / n;
+  if (usable(local)) return normal(local);
+  for (const auto& dir : libraryPath) {
+    fs::path p = fs::path(dir) / n;
+    if (usable(p)) return normal(p);
+  }
+  return {};
+}
+
+std::vector<std::string> libraryPathFromEnvironment() {
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv("OPENSCADPATH")) {
+    std::string s(env);
+    size_t start = 0;
+    while (start <= s.size()) {
+      size_t end = s.find(':', start);
+      if (end == std::string::npos) end = s.size();
+      if (end > start) dirs.push_back(s.substr(start, end - start));
+      start = end + 1;
+    }
+  }
+  // openscad's own library folders follow: the user's, then the installed one.
+  if (const char* home = std::getenv("HOME")) {
+    dirs.push_back(std::string(home) + "/.local/share/OpenSCAD/libraries");
+  }
+  dirs.push_back("/usr/share/openscad/libraries");
+  return dirs;
+}
+
+}  // namespace scad::ast
