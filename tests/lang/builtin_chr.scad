@@ -1,0 +1,11 @@
+echo(chr(65), chr(97), chr(48), chr(32));
+echo(chr([72, 101, 108, 108, 111]));
+echo(chr(65, 66, 67));
+echo(chr([65, [66, 67]]));
+echo(chr(9731), chr(128512), chr(233));
+echo(chr(0), chr(-1), chr(1114111), chr(1114112));
+echo(chr(65.7), chr("A"), chr(undef), chr(true));
+echo(chr([0:2]));
+echo(chr([65:70]));
+echo(chr());
+echo(len(chr(55296)));

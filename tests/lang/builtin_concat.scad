@@ -1,0 +1,10 @@
+echo(concat([1, 2], [3, 4]));
+echo(concat([1], 2, "a", [[3]]));
+echo(concat());
+echo(concat([]));
+echo(concat([], []));
+echo(concat("ab", "cd"));
+echo(concat(undef, [1]));
+echo(concat([0:2], [5]));
+echo(concat(true, false));
+echo(concat([[1, 2]], [[3, 4]]));

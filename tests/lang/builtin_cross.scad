@@ -1,0 +1,10 @@
+echo(cross([1, 0, 0], [0, 1, 0]), cross([0, 1, 0], [1, 0, 0]));
+echo(cross([1, 2, 3], [4, 5, 6]));
+echo(cross([1, 2], [3, 4]));
+echo(cross([1, 2, 3], [4, 5]));
+echo(cross([1, 2, "a"], [4, 5, 6]));
+echo(cross([1, 2, 3, 4], [1, 2, 3, 4]));
+echo(cross(1, 2));
+echo(cross([1, 2, 3]));
+echo(cross([1, 2, 3], [1 / 0, 0, 0]));
+echo(cross([1, 2, 3], [4, 5, undef]));

@@ -1,0 +1,13 @@
+t = [[0, 0], [10, 100], [20, 50]];
+echo(lookup(0, t), lookup(5, t), lookup(10, t), lookup(15, t), lookup(20, t));
+echo(lookup(-5, t), lookup(25, t));
+echo(lookup(5, [[10, 1], [0, 0]]));
+echo(lookup(1, [[0, 0]]));
+echo(lookup(1, []));
+echo(lookup("a", t));
+echo(lookup(1, "abc"));
+echo(lookup(1, [[0, "a"], [2, "b"]]));
+echo(lookup(1, [[0, [0, 0]], [2, [2, 4]]]));
+echo(lookup(1, [1, 2]));
+echo(lookup(), lookup(1));
+echo(lookup(undef, t));

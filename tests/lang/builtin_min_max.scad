@@ -1,0 +1,13 @@
+echo(min(3, 1, 2), max(3, 1, 2));
+echo(min([3, 1, 2]), max([3, 1, 2]));
+echo(min(5), max(5));
+echo(min([]), max([]));
+echo(min(), max());
+echo(min([1, 2], [0]), max([[1], [2]]));
+echo(min(1, "a"), max("a", "b"));
+echo(min(["a", "b"]), max([1, "z"]));
+echo(min(1, undef), max(undef));
+echo(min(-0, 0), max(0, -0));
+echo(min(1 / 0, -1 / 0), max(0 / 0, 1));
+echo(max([1, 2, 3], 4));
+echo(min(true, 2));

@@ -1,0 +1,10 @@
+echo(str());
+echo(str("a"), str(1), str(1.5), str(-0), str(1e20), str(1 / 3));
+echo(str(true), str(undef), str([1, "a", [true]]));
+echo(str("a", 1, "b", 2));
+echo(str([0:2]), str([0:0.5:2]));
+echo(str(function(x) x));
+echo(str("\"quoted\""), str(["\"", "\\"]));
+echo(str(1e-7), str(123456789), str(0.1 + 0.2));
+echo(str(a = 1));
+echo(len(str([1, 2])));

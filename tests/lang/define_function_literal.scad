@@ -1,0 +1,3 @@
+// args: -D f=function(x)x*x
+echo(f(5));
+echo(f);

@@ -1,0 +1,3 @@
+// args: -D x=3
+echo(x);
+echo(x * 2);

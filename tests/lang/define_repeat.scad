@@ -1,0 +1,2 @@
+// args: -D a=1 -D a=2 -D b=a*10
+echo(a, b);

@@ -1,0 +1,3 @@
+// args: -D s="hello" -D t="with\"quote"
+echo(s, len(s));
+echo(t);

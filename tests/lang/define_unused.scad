@@ -1,0 +1,2 @@
+// args: -D unused=7
+echo("defines that nothing reads");

@@ -1,0 +1,23 @@
+// Transform modules evaluate their arguments and their children.
+translate([1, 2, 3]) echo("in translate");
+translate("a") echo("bad translate");
+translate([1, 2]) echo("2d translate");
+rotate(45) echo("rotate scalar");
+rotate([10, 20, 30]) echo("rotate vec");
+rotate(a = 45, v = [1, 1, 0]) echo("rotate axis");
+rotate("x") echo("bad rotate");
+scale(2) echo("scale scalar");
+scale([1, 2, 3]) echo("scale vec");
+scale("z") echo("bad scale");
+mirror([1, 0, 0]) echo("mirror");
+mirror() echo("mirror default");
+multmatrix([[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3]]) echo("multmatrix");
+multmatrix("no") echo("bad multmatrix");
+color("red") echo("color name");
+color([1, 0, 0, 0.5]) echo("color vec");
+color("#ff0000") echo("color hex");
+color("notacolor") echo("bad color");
+color(c = "blue", alpha = 0.5) echo("color alpha");
+resize([1, 2, 3]) echo("resize");
+offset(r = 1) echo("offset");
+offset(delta = 1, chamfer = true) echo("offset delta");

@@ -1,0 +1,4 @@
+// The ! root modifier.
+echo("first");
+!echo("root");
+echo("last");

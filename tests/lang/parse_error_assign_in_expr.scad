@@ -1,0 +1,2 @@
+// Assignment is not an expression.
+echo((a = 3));

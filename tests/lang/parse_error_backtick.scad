@@ -1,0 +1,2 @@
+// Another stray character.
+echo(`a`);

@@ -1,0 +1,3 @@
+// A character that is not a token.
+echo(1);
+x = 3 @ 4;

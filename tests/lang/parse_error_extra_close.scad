@@ -1,0 +1,4 @@
+// A closing brace without an opening one.
+echo(1);
+}
+echo(2);

@@ -1,0 +1,2 @@
+// One closing parenthesis too many.
+echo((1 + 2)));

@@ -1,0 +1,3 @@
+// A form feed is not whitespace.
+echo(1);
+echo(3);

@@ -1,0 +1,3 @@
+// A function definition without "= expression".
+function f(x);
+echo(f(1));

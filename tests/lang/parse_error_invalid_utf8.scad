@@ -1,0 +1,2 @@
+echo("invalid utf8 in code");
+x = ÿþ;

@@ -1,0 +1,2 @@
+// A keyword as an argument name.
+echo(echo = "named echo");

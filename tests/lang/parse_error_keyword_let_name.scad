@@ -1,0 +1,3 @@
+// Keywords cannot be assigned.
+let = 1;
+echo(let);

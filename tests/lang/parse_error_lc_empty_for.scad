@@ -1,0 +1,2 @@
+// A list comprehension for without a body.
+echo([for (i = [0:3])]);

@@ -1,0 +1,2 @@
+// let needs parentheses.
+echo(let x = 1 x);

@@ -1,0 +1,2 @@
+// A binary operator without its right side.
+x = 1 * ;

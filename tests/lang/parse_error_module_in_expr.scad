@@ -1,0 +1,2 @@
+// A module definition in an expression position.
+x = module m() {};

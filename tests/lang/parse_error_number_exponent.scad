@@ -1,0 +1,2 @@
+// A number with an exponent marker but no digits after a sign.
+echo(1e+);

@@ -1,0 +1,2 @@
+// An overflowing literal in an expression.
+echo(-1e309);

@@ -1,0 +1,2 @@
+// A call with only a comma.
+echo(,);

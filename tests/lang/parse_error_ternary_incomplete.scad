@@ -1,0 +1,2 @@
+// A ternary without its else part.
+x = true ? 1;

@@ -1,0 +1,2 @@
+// Assigning to a constant keyword.
+true = 0;

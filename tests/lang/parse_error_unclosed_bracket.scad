@@ -1,0 +1,3 @@
+// A vector that is never closed.
+v = [1, 2, 3;
+echo(v);

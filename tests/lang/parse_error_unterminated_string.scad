@@ -1,0 +1,4 @@
+// A string literal that never ends.
+echo("fine");
+echo("never closed);
+echo("x");

@@ -1,0 +1,6 @@
+// The assert statement.
+assert(true);
+assert(1 == 1, "never printed");
+echo("passed");
+assert(false, "statement assert failed");
+echo("not reached");

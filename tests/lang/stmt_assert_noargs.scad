@@ -1,0 +1,3 @@
+// assert() without arguments.
+assert();
+echo("after");

@@ -1,0 +1,2 @@
+// assert with an undef condition.
+assert(undef, "undef condition");

@@ -1,0 +1,3 @@
+// use of a file that does not exist.
+use <lib/nope.scad>
+echo("after missing use");
