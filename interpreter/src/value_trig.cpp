@@ -9,23 +9,36 @@ namespace scad {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
+const double kSqrt3 = std::sqrt(3.0);
+const double kHalfSqrt3 = kSqrt3 / 2;
 
 // sin of an angle in [0, 90].
 double sinFirstQuadrant(double x) {
-  if (x == 0) return 0;
   if (x == 30) return 0.5;
   if (x == 45) return M_SQRT1_2;
+  if (x == 60) return kHalfSqrt3;
   if (x == 90) return 1;
   if (x < 45) return std::sin(x * kDegToRad);
   return std::cos((90 - x) * kDegToRad);
 }
 
+// Reduces an angle to [0, 360) the way openscad 2021.01 does: x - 360 * floor(x / 360),
+// which is inexact for huge angles (sin(1e17) is sin(288)); beyond |x / 360| >= 2^52 the
+// result is nan. -0 stays -0.
+bool reduceDegrees(double& x) {
+  if (!std::isfinite(x)) return false;
+  if (x < 0 || x >= 360) {
+    double q = x / 360;
+    if (std::fabs(q) >= 4503599627370496.0) return false;
+    x = x - 360 * std::floor(q);
+  }
+  return true;
+}
+
 }  // namespace
 
 double sin_degrees(double x) {
-  if (!std::isfinite(x)) return std::nan("");
-  x = std::fmod(x, 360);
-  if (x < 0) x += 360;
+  if (!reduceDegrees(x)) return std::nan("");
   bool negative = false;
   if (x >= 180) {
     x -= 180;
@@ -37,9 +50,7 @@ double sin_degrees(double x) {
 }
 
 double cos_degrees(double x) {
-  if (!std::isfinite(x)) return std::nan("");
-  x = std::fmod(x, 360);
-  if (x < 0) x += 360;
+  if (!reduceDegrees(x)) return std::nan("");
   bool negative = false;
   if (x >= 180) {
     x -= 180;
@@ -54,9 +65,13 @@ double cos_degrees(double x) {
 }
 
 double tan_degrees(double x) {
-  if (!std::isfinite(x)) return std::nan("");
-  x = std::fmod(x, 180);
-  if (x < 0) x += 180;
+  // openscad reduces to [0, 360) first, which decides the signs at the poles and zeros:
+  // tan(90) = inf, tan(270) = tan(-90) = -inf, tan(180) = -0.
+  if (!reduceDegrees(x)) return std::nan("");
+  if (x == 90) return INFINITY;
+  if (x == 270) return -INFINITY;
+  if (x == 180) return -0.0;
+  if (x >= 180) x -= 180;
   bool negative = false;
   if (x > 90) {
     x = 180 - x;
@@ -67,8 +82,8 @@ double tan_degrees(double x) {
     r = 0;
   } else if (x == 45) {
     r = 1;
-  } else if (x == 90) {
-    r = INFINITY;
+  } else if (x == 60) {
+    r = kSqrt3;
   } else {
     r = std::tan(x * kDegToRad);
   }
