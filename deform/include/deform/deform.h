@@ -85,6 +85,8 @@ bool checkClosedManifold(const TriSurface& S, std::string& error);
 /// CGAL's self-intersection test. Returns false and a message naming a pair of faces when the
 /// surface intersects itself.
 bool checkNoSelfIntersection(const TriSurface& S, std::string& error);
+/// Exact (CGAL) side of a closed surface for each point: 1 inside, 0 on the surface, -1 outside.
+std::vector<int> classifyPoints(const TriSurface& S, const Eigen::MatrixXd& P);
 /// CGAL edge-collapse simplification to at most `maxFaces` triangles (S must be closed).
 bool simplifySurface(const TriSurface& S, int maxFaces, TriSurface& out, std::string& error);
 
@@ -117,8 +119,11 @@ struct TetgenOptions {
 
 /// Tetrahedralize a closed surface with TetGen after cleaning and checking it (cleanSurface,
 /// checkClosedManifold, checkNoSelfIntersection, simplifySurface when too large). Handle
-/// positions and bone samples are inserted as vertices. The (cleaned) surface vertices are the
-/// first `surfaceVertexCount` rows of M.V (checked after the run).
+/// positions and bone samples are inserted as vertices: inside the solid as TetGen input
+/// points; on the surface (within 1e-7 of the bounding-box diagonal) by splitting the triangle
+/// or edge they lie on, at the handle's own coordinates; outside is an error naming the handle.
+/// The (cleaned, possibly simplified) surface vertices are the first `surfaceVertexCount` rows
+/// of M.V (checked after the run); inserted points follow.
 /// @param[out] notes  things the caller should print on stderr (e.g. simplification done)
 bool tetrahedralizeSurface(const TriSurface& S, const HandleGeometry& H, const TetgenOptions& opt,
                            TetMesh& M, HandleVertices& hv, int& surfaceVertexCount,
@@ -155,5 +160,161 @@ bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error)
 
 
 // ===== Operators, weights, LBS, handle/pose/weight files (section owned by the weights engineer) =====
+
+// --- Operators (deform/src/cotangent_laplacian.cpp, mass_matrix.cpp) ---
+// Sign convention (as libigl): L is negative semidefinite, L_ij >= 0 off the diagonal for
+// well-shaped elements, L_ii = -sum_j L_ij, so L * constant = 0.
+
+/// Cotangent Laplacian of a tet mesh (Ele #T by 4) or a triangle mesh (Ele #F by 3).
+/// Tets: L_ij = sum over tets containing edge ij of (1/6) l_kl cot(theta_kl) (kl the opposite
+/// edge, theta_kl its dihedral angle); triangles: L_ij = (cot a + cot b) / 2. Both computed from
+/// squared edge lengths only.
+/// @param[in] V  #V by 3 vertex positions
+/// @param[in] Ele  #Ele by 4 (tets) or by 3 (triangles) zero-based vertex indices
+/// @return #V by #V symmetric sparse matrix (empty 0x0 when Ele has another column count)
+Eigen::SparseMatrix<double> cotangentLaplacian(const Eigen::MatrixXd& V,
+                                                const Eigen::MatrixXi& Ele);
+
+/// Lumped barycentric mass: M_ii = sum over elements containing i of |element| / (3 or 4).
+/// @return #V by #V diagonal sparse matrix; its entries sum to the mesh volume (area).
+Eigen::SparseMatrix<double> massMatrix(const Eigen::MatrixXd& V, const Eigen::MatrixXi& Ele);
+
+/// Bilaplacian Q = L M^-1 L (symmetric positive semidefinite, with L as above).
+Eigen::SparseMatrix<double> bilaplacian(const Eigen::SparseMatrix<double>& L,
+                                        const Eigen::SparseMatrix<double>& M);
+
+// --- Handles (deform/src/handles_io.cpp, handle_constraints.cpp) ---
+
+/// The homework's handles file. Weight columns are ordered point handles first (in the order of
+/// P), then bone edges (in the order of BE), as libigl's bbw.
+struct Handles {
+  Eigen::MatrixXd C;   ///< #C by 3 handle positions
+  Eigen::VectorXi P;   ///< #P indices into C: point handles
+  Eigen::MatrixXi BE;  ///< #BE by 2 indices into C: bone (segment) handles
+  Eigen::MatrixXi CE;  ///< #CE by 2 indices into C: cage edges (not supported by the weights)
+  int count() const { return static_cast<int>(P.size() + BE.rows()); }
+  /// "point handle 2 at (x, y, z)" / "bone handle 3 (points 0-2)", for messages.
+  std::string describe(int j) const;
+};
+
+/// Parses a handles file (one line: C as `rows 3 values...`, P as `size values...`, BE and CE as
+/// `rows 2 values...`). Returns false with a message naming the file (and the problem) on bad
+/// input: short, non-numeric, non-integer or out-of-range indices, a wrong column count.
+bool readHandles(const std::string& path, Handles& H, std::string& error);
+bool parseHandles(const std::string& text, const std::string& name, Handles& H,
+                   std::string& error);
+
+/// How handles become constraints on mesh vertices.
+struct HandleRule {
+  /// < 0 (default): every handle must lie on the mesh: a point handle is its nearest vertex and
+  ///   must be within snap_tolerance of it (an error names the handle otherwise); a bone constrains
+  ///   every vertex within snap_tolerance of its segment (its end points must be on the mesh).
+  /// >= 0: the homework's rule: a handle constrains exactly the vertices within this distance
+  ///   of it (point) or of its segment (bone); a handle that constrains none is a warning and
+  ///   its weight column is left free (all zero for BBW).
+  double tolerance = -1.0;
+  /// Default snapping tolerance, relative to the bounding-box diagonal of V.
+  double snap_relative = 1e-6;
+};
+
+/// Fixed values for the weight solve.
+struct HandleConstraints {
+  Eigen::VectorXi b;                  ///< #b constrained vertex indices (sorted, unique)
+  Eigen::MatrixXd bc;                 ///< #b by #handles: bc(i, j) = 1 when b(i) belongs to j
+  std::vector<int> owner;             ///< #b: the handle constraining b(i)
+  std::vector<std::string> warnings;  ///< e.g. a handle that constrains no vertex
+};
+
+/// @return false with a message naming the handle when a handle is off the mesh, two handles claim
+/// the same vertex, there are cage edges, or there are no handles at all.
+bool handleConstraints(const Eigen::MatrixXd& V, const Handles& H, const HandleRule& rule,
+                        HandleConstraints& out, std::string& error);
+
+// --- Weights (deform/src/weights.cpp, bbw.cpp, qp_solver.cpp) ---
+
+/// Nearest handle: W(i, j) = 1 for the handle closest to V(i) (point or segment distance).
+/// @return #V by #handles, rows sum to 1; constrained vertices get their own handle.
+Eigen::MatrixXd nearestWeights(const Eigen::MatrixXd& V, const Handles& H,
+                                const HandleConstraints& hc);
+
+/// Linear (inverse distance): w_j(p) = 1 / dist(p, H_j) (the homework's eq. 2), exactly delta on
+/// constrained vertices, rows normalized unless normalize is false.
+Eigen::MatrixXd linearWeights(const Eigen::MatrixXd& V, const Handles& H,
+                               const HandleConstraints& hc, bool normalize = true);
+
+/// Outcome of a solve; never "ok" unless the KKT test passed.
+struct SolveReport {
+  bool ok = false;
+  std::string message;          ///< what failed, or which algorithm converged how
+  int iterations = 0;           ///< total over handles (factorizations after the first)
+  int max_iterations = 0;       ///< largest per handle
+  double kkt_residual = 0.0;    ///< largest relative KKT residual over handles
+  double seconds = 0.0;
+  std::vector<int> handle_iterations;
+  std::vector<double> handle_residuals;
+};
+
+struct BBWOptions {
+  bool bounds = true;       ///< 0 <= w <= 1 (false: the homework's question 3.1)
+  bool normalize = true;    ///< rows sum to 1 afterwards (false: question 3.2)
+  double tolerance = 1e-8;  ///< relative KKT tolerance
+  int max_iterations = 200;
+  int threads = 0;          ///< 0: std::thread::hardware_concurrency()
+};
+
+/// Bounded biharmonic weights: for each handle j, minimize 1/2 w' Q w with w(b) = bc(:, j) and
+/// (with bounds) 0 <= w <= 1, Q = L M^-1 L; then normalize rows.
+/// @param[in] V  #V by 3, @param[in] T  #T by 4 tets (or #F by 3 triangles)
+/// @param[out] W  #V by #handles
+bool bbwWeights(const Eigen::MatrixXd& V, const Eigen::MatrixXi& T, const HandleConstraints& hc,
+                 const BBWOptions& opt, Eigen::MatrixXd& W, SolveReport& report);
+
+/// Divides each row by its sum (rows summing to ~0 are left unchanged).
+void normalizeRows(Eigen::MatrixXd& W);
+
+// --- Linear blend skinning (deform/src/lbs.cpp, pose_io.cpp) ---
+
+/// The LBS matrix (the homework's): #V by 4*#handles, columns 4j..4j+3 of row i are
+/// W(i,j) * (x_i, y_i, z_i, 1). Then V' = lbsMatrix * [T_0'; T_1'; ...] (#V by 3).
+Eigen::MatrixXd lbsMatrix(const Eigen::MatrixXd& V, const Eigen::MatrixXd& W);
+
+/// Recovers W from an LBS matrix (its every fourth column).
+Eigen::MatrixXd weightsFromLbs(const Eigen::MatrixXd& A);
+
+/// A pose: one affine 3 by 4 transform per handle, stacked as 4*#handles by 3 (T_j transposed),
+/// so that the deformed vertices are lbsMatrix(V, W) * pose (one dense product per pose).
+using Pose = Eigen::MatrixXd;
+
+/// The identity pose for h handles.
+Pose identityPose(int h);
+
+/// Applies a pose: V' = A * pose with A = lbsMatrix(V, W).
+Eigen::MatrixXd applyPose(const Eigen::MatrixXd& A, const Pose& pose);
+
+/// Pose file (deform/README.md): per handle, in handle order, either 3 numbers (a translation) or
+/// 12 numbers (a 3 by 4 matrix, row-major); '#' starts a comment; one handle per line. Returns
+/// false with file and line in the message, or when the handle count is not `handles`.
+bool readPose(const std::string& path, int handles, Pose& pose, std::string& error);
+bool parsePose(const std::string& text, const std::string& name, int handles, Pose& pose,
+                std::string& error);
+
+// --- Weight files (deform/src/weights_io.cpp) ---
+
+enum class WeightFormat { Lbs, Dmat, Plain };
+
+/// Writes W (#V by #handles) via a temporary file and a rename: `lbs` the LBS matrix (needs V),
+/// `dmat` libigl's text dmat ("cols rows" then column-major values), `plain` one row per vertex.
+bool writeWeights(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXd& W,
+                   WeightFormat format, std::string& error);
+
+/// Reads weights written by writeWeights (format detected: a dmat header line of two integers,
+/// otherwise a whitespace table; a table with 4*h columns whose every fourth block matches V is
+/// taken as an LBS matrix). expect_rows/expect_handles < 0 skip the checks.
+bool readWeights(const std::string& path, const Eigen::MatrixXd& V, int expect_handles,
+                  Eigen::MatrixXd& W, std::string& error);
+
+/// Reads a whitespace-separated numeric table (any column count, all rows equal), used for
+/// reference LBS matrices. Returns false with file and line on bad input.
+bool readTable(const std::string& path, Eigen::MatrixXd& A, std::string& error);
 
 }  // namespace deform

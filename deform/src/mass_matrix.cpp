@@ -1,0 +1,59 @@
+// Lumped barycentric mass matrix and the bilaplacian Q = L M^-1 L.
+//
+// M_ii = sum over the elements T containing vertex i of |T| / 4 (tets) or |T| / 3 (triangles),
+// |T| the unsigned volume (area), so trace(M) is the mesh volume (area). Q is the discrete
+// biharmonic energy's Hessian of bounded biharmonic weights (Jacobson et al. 2011).
+#include <Eigen/Geometry>
+#include <cmath>
+#include <vector>
+
+#include "deform/deform.h"
+
+namespace deform {
+
+Eigen::SparseMatrix<double> massMatrix(const Eigen::MatrixXd& V, const Eigen::MatrixXi& Ele) {
+  const Eigen::Index n = V.rows();
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(n);
+  if (Ele.cols() == 4) {
+    for (Eigen::Index t = 0; t < Ele.rows(); ++t) {
+      const Eigen::Vector3d p0 = V.row(Ele(t, 0)).transpose();
+      const Eigen::Vector3d e1 = V.row(Ele(t, 1)).transpose() - p0;
+      const Eigen::Vector3d e2 = V.row(Ele(t, 2)).transpose() - p0;
+      const Eigen::Vector3d e3 = V.row(Ele(t, 3)).transpose() - p0;
+      const double vol = std::abs(e1.dot(e2.cross(e3))) / 6.0;
+      for (int c = 0; c < 4; ++c) m(Ele(t, c)) += vol / 4.0;
+    }
+  } else if (Ele.cols() == 3) {
+    for (Eigen::Index f = 0; f < Ele.rows(); ++f) {
+      const Eigen::Vector3d p0 = V.row(Ele(f, 0)).transpose();
+      const Eigen::Vector3d e1 = V.row(Ele(f, 1)).transpose() - p0;
+      const Eigen::Vector3d e2 = V.row(Ele(f, 2)).transpose() - p0;
+      const double area = 0.5 * e1.cross(e2).norm();
+      for (int c = 0; c < 3; ++c) m(Ele(f, c)) += area / 3.0;
+    }
+  } else {
+    return Eigen::SparseMatrix<double>();
+  }
+  Eigen::SparseMatrix<double> M(n, n);
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(n);
+  for (Eigen::Index i = 0; i < n; ++i) trip.emplace_back(i, i, m(i));
+  M.setFromTriplets(trip.begin(), trip.end());
+  return M;
+}
+
+Eigen::SparseMatrix<double> bilaplacian(const Eigen::SparseMatrix<double>& L,
+                                        const Eigen::SparseMatrix<double>& M) {
+  Eigen::VectorXd inv(M.rows());
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    const double m = M.coeff(i, i);
+    inv(i) = m > 0.0 ? 1.0 / m : 0.0;  // isolated vertices: no energy
+  }
+  Eigen::SparseMatrix<double> MiL = inv.asDiagonal() * L;
+  Eigen::SparseMatrix<double> Q = (L * MiL).pruned();
+  // L M^-1 L is symmetric in exact arithmetic; make it so in floating point too
+  Eigen::SparseMatrix<double> Qt = Q.transpose();
+  return 0.5 * (Q + Qt);
+}
+
+}  // namespace deform

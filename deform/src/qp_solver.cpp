@@ -1,0 +1,612 @@
+// Box-constrained convex QP: primal-dual active set (semismooth Newton) with an interior-point
+// fallback, on one reused sparse Cholesky analysis.
+//
+// Notation
+//   A        n by n symmetric positive definite (for BBW: Q restricted to the free vertices)
+//   c        n linear term (for BBW: Q_fb * bc, the fixed handle values' coupling)
+//   lo, hi   n bounds (lo_i may be -inf, hi_i +inf); the problem is
+//                min 1/2 x'Ax + c'x   s.t.  lo <= x <= hi
+//   g        A x + c, the gradient; at a solution g_i = 0 where lo_i < x_i < hi_i, g_i >= 0 where
+//            x_i = lo_i (the multiplier of the lower bound), g_i <= 0 where x_i = hi_i
+//   S_lo,S_hi the active sets (variables held at lo / hi), I the rest (inactive)
+//   A_S      A with the rows and columns of S replaced by those of diag(A): same sparsity
+//            pattern as A, so CHOLMOD's symbolic analysis of A is done once per solver and every
+//            step costs one numeric factorization
+//   gscale   ||A||_inf * max(||x||_inf, 1) + ||c||_inf, the size of the terms that form g
+//   KKT residual  max_i of the bound violation max(0, lo_i - x_i, x_i - hi_i) and the natural
+//            residual |x_i - clip(x_i - g_i / gscale, lo_i, hi_i)|, which is 0 exactly when
+//            stationarity, dual feasibility and complementarity hold (it is |g_i|/gscale on a
+//            free variable and min(distance to the bound, |g_i|/gscale) next to a bound).
+//
+// Algorithm
+//   1. Primal-dual active set (Hintermueller, Ito, Kunisch 2002: a semismooth Newton method on
+//      the complementarity function): start from the active sets of the warm start x0 (for BBW
+//      the unconstrained biharmonic solution, shared by all handles: S_lo = {x0 < lo}, S_hi =
+//      {x0 > hi}). Each step solves the equality-constrained problem
+//          A_S x = r,  r_I = -c_I - A_IS x_S,  x_S = bound (exactly)
+//      then sets  S_lo = {i in I: x_i < lo_i} u {i in S_lo: g_i > 0},  likewise S_hi, releasing
+//      every variable whose multiplier has the wrong sign. When the sets repeat, x satisfies KKT
+//      up to the linear solve's rounding and holds the bounds exactly. Unlike a classic active
+//      set it changes many constraints per step, so it needs a handful of factorizations rather
+//      than one per constraint; it is what libigl's active set does too, but without
+//      re-analysing the pattern each step.
+//   2. PDAS is not guaranteed to converge for A that is not an M-matrix (Q is not) and can cycle.
+//      Every active set visited is remembered; on a repeat (a cycle) or after maxIterations/2
+//      steps, the solver switches to a Mehrotra predictor-corrector primal-dual interior point
+//      method on the same analysis (the Newton matrix is A + Z_lo/S_lo + Z_hi/S_hi, a diagonal
+//      change), which converges from any interior start, and then polishes: the active sets
+//      read from the interior point ({s_lo * gscale < z_lo}, likewise hi) restart PDAS, which then
+//      needs one or two steps to put x exactly on its bounds.
+//   3. The result is accepted only if its KKT residual is within the tolerance; otherwise the
+//      result says so (ok = false, message) and x holds the best point found.
+#include "qp_solver.h"
+
+#include <cholmod.h>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/OrderingMethods>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace deform {
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+// ---------------- SparseCholesky ----------------
+
+struct SparseCholesky::Impl {
+  Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt;
+  bool analyzed = false;
+};
+
+SparseCholesky::SparseCholesky() : impl_(new Impl) {}
+SparseCholesky::~SparseCholesky() = default;
+
+bool SparseCholesky::analyze(const SpMat& A) {
+  impl_->llt.analyzePattern(A);
+  impl_->analyzed = impl_->llt.info() == Eigen::Success;
+  return impl_->analyzed;
+}
+
+bool SparseCholesky::factorize(const SpMat& A) {
+  if (!impl_->analyzed && !analyze(A)) return false;
+  impl_->llt.factorize(A);
+  return impl_->llt.info() == Eigen::Success;
+}
+
+Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
+  return impl_->llt.solve(b);
+}
+
+Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& B) const {
+  return impl_->llt.solve(B);
+}
+
+// ---------------- ActiveSetFactor ----------------
+//
+// LDL' factorization of A_S (A with the rows/columns of the active set S replaced by those of the
+// identity), kept up to date across active-set changes with CHOLMOD's row deletion and row
+// addition (each a rank-2 modification of the factor) instead of refactorizing. Works in a
+// fill-reducing permuted numbering chosen once per matrix (AMD), so CHOLMOD itself runs with
+// the natural ordering and row k of the factor is row k of the permuted matrix.
+
+class ActiveSetFactor {
+ public:
+  explicit ActiveSetFactor(const SpMat& Ap) : Ap_(Ap) {
+    cholmod_start(&cm_);
+    cm_.supernodal = CHOLMOD_SIMPLICIAL;
+    cm_.final_ll = 0;
+    cm_.nmethods = 1;
+    cm_.method[0].ordering = CHOLMOD_NATURAL;
+    cm_.postorder = 0;
+    cm_.print = 0;
+  }
+  ~ActiveSetFactor() {
+    if (L_) cholmod_free_factor(&L_, &cm_);
+    cholmod_finish(&cm_);
+  }
+  ActiveSetFactor(const ActiveSetFactor&) = delete;
+  ActiveSetFactor& operator=(const ActiveSetFactor&) = delete;
+
+  /// Fresh factorization of A_S for state (0 free, nonzero active).
+  bool build(const std::vector<signed char>& state) {
+    const int n = static_cast<int>(Ap_.rows());
+    colp_.assign(n + 1, 0);
+    rowi_.clear();
+    vals_.clear();
+    for (int j = 0; j < n; ++j) {
+      if (state[j]) {
+        rowi_.push_back(j);
+        vals_.push_back(1.0);
+      } else {
+        for (SpMat::InnerIterator it(Ap_, j); it; ++it) {
+          const int i = static_cast<int>(it.row());
+          if (i < j || state[i]) continue;
+          rowi_.push_back(i);
+          vals_.push_back(it.value());
+        }
+      }
+      colp_[j + 1] = static_cast<int>(rowi_.size());
+    }
+    cholmod_sparse S = view(n, n, -1);
+    if (L_) cholmod_free_factor(&L_, &cm_);
+    L_ = cholmod_analyze(&S, &cm_);
+    if (!L_) return false;
+    if (!cholmod_factorize(&S, L_, &cm_)) return false;
+    return cm_.status == CHOLMOD_OK;
+  }
+
+  /// Variable k becomes active (its row/column of the factor become the identity's).
+  bool activate(int k) { return cholmod_rowdel(k, nullptr, L_, &cm_) && cm_.status == CHOLMOD_OK; }
+
+  /// Variable k becomes free; state[k] must already be 0 (rows with state != 0 are skipped).
+  bool release(int k, const std::vector<signed char>& state) {
+    colp_.assign(2, 0);
+    rowi_.clear();
+    vals_.clear();
+    for (SpMat::InnerIterator it(Ap_, k); it; ++it) {
+      const int i = static_cast<int>(it.row());
+      if (state[i]) continue;
+      rowi_.push_back(i);
+      vals_.push_back(it.value());
+    }
+    colp_[1] = static_cast<int>(rowi_.size());
+    cholmod_sparse R = view(static_cast<int>(Ap_.rows()), 1, 0);
+    return cholmod_rowadd(k, &R, L_, &cm_) && cm_.status == CHOLMOD_OK;
+  }
+
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    cholmod_dense B;
+    B.nrow = b.size();
+    B.ncol = 1;
+    B.nzmax = b.size();
+    B.d = b.size();
+    B.x = const_cast<double*>(b.data());
+    B.z = nullptr;
+    B.xtype = CHOLMOD_REAL;
+    B.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* X = cholmod_solve(CHOLMOD_A, L_, &B, &cm_);
+    if (!X) return false;
+    x = Eigen::Map<Eigen::VectorXd>(static_cast<double*>(X->x), b.size());
+    cholmod_free_dense(&X, &cm_);
+    return x.allFinite();
+  }
+
+ private:
+  cholmod_sparse view(int nrow, int ncol, int stype) {
+    cholmod_sparse S;
+    std::memset(&S, 0, sizeof(S));
+    S.nrow = nrow;
+    S.ncol = ncol;
+    S.nzmax = rowi_.size();
+    S.p = colp_.data();
+    S.i = rowi_.data();
+    S.x = vals_.data();
+    S.stype = stype;
+    S.itype = CHOLMOD_INT;
+    S.xtype = CHOLMOD_REAL;
+    S.dtype = CHOLMOD_DOUBLE;
+    S.sorted = 1;
+    S.packed = 1;
+    return S;
+  }
+
+  const SpMat& Ap_;
+  cholmod_common cm_;
+  cholmod_factor* L_ = nullptr;
+  std::vector<int> colp_, rowi_;
+  std::vector<double> vals_;
+};
+
+// ---------------- KKT residual ----------------
+
+namespace {
+
+double gradientScale(const SpMat& A, const Eigen::VectorXd& c, const Eigen::VectorXd& x) {
+  double anorm = 0.0;
+  {
+    Eigen::VectorXd rowsum = Eigen::VectorXd::Zero(A.rows());
+    for (int k = 0; k < A.outerSize(); ++k)
+      for (SpMat::InnerIterator it(A, k); it; ++it) rowsum(it.row()) += std::abs(it.value());
+    anorm = rowsum.size() ? rowsum.maxCoeff() : 0.0;
+  }
+  const double xn = x.size() ? x.lpNorm<Eigen::Infinity>() : 0.0;
+  const double cn = c.size() ? c.lpNorm<Eigen::Infinity>() : 0.0;
+  const double s = anorm * std::max(xn, 1.0) + cn;
+  return s > 0.0 ? s : 1.0;
+}
+
+double residualWithGradient(const Eigen::VectorXd& g, double gscale, const Eigen::VectorXd& lo,
+                            const Eigen::VectorXd& hi, const Eigen::VectorXd& x) {
+  double r = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double l = lo(i), h = hi(i), xi = x(i);
+    const double viol =
+        std::max({0.0, l - xi, xi - h}) /
+        std::max({1.0, std::abs(l) * std::isfinite(l), std::abs(h) * std::isfinite(h)});
+    const double step = std::min(std::max(xi - g(i) / gscale, l), h);
+    r = std::max({r, viol, std::abs(xi - step)});
+  }
+  return r;
+}
+
+}  // namespace
+
+double kktResidual(const SpMat& A, const Eigen::VectorXd& c, const Eigen::VectorXd& lo,
+                   const Eigen::VectorXd& hi, const Eigen::VectorXd& x) {
+  const Eigen::VectorXd g = A * x + c;
+  return residualWithGradient(g, gradientScale(A, c, x), lo, hi, x);
+}
+
+// ---------------- BoxQPSolver ----------------
+
+struct BoxQPSolver::Impl {
+  const SpMat& A;             // full symmetric
+  SpMat work;                 // lower triangle of A; values rewritten per step
+  Eigen::VectorXd lowValues;  // A's lower-triangle values
+  Eigen::VectorXd diag;
+  std::vector<Eigen::Index> diagPos;  // position of (j, j) in work's value array
+  double anorm = 0.0;
+  SparseCholesky chol;  // interior point steps
+  bool analyzed = false;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;  // old index -> new
+  SpMat Ap;  // perm * A * perm', full symmetric
+  std::unique_ptr<ActiveSetFactor> factor_;
+  ActiveSetFactor& factor;
+  int updateLimit = 0;
+  double tBuild = 0, tUpdate = 0;  // more active-set changes than this: refactorize
+
+  static SpMat permuted(const SpMat& a,
+                        Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>& p) {
+    Eigen::AMDOrdering<int> amd;
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+    amd(a, pinv);
+    p = pinv.inverse();
+    SpMat out;
+    out = a.twistedBy(p);
+    out.makeCompressed();
+    return out;
+  }
+
+  explicit Impl(const SpMat& a)
+      : A(a), Ap(permuted(a, perm)), factor_(new ActiveSetFactor(Ap)), factor(*factor_) {
+    updateLimit = std::max<int>(50, static_cast<int>(a.rows() / 20));
+    work = A.triangularView<Eigen::Lower>();
+    work.makeCompressed();
+    const Eigen::Index n = A.rows();
+    lowValues = Eigen::Map<const Eigen::VectorXd>(work.valuePtr(), work.nonZeros());
+    diag = Eigen::VectorXd::Zero(n);
+    diagPos.assign(n, -1);
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index p = work.outerIndexPtr()[j]; p < work.outerIndexPtr()[j + 1]; ++p)
+        if (work.innerIndexPtr()[p] == j) {
+          diagPos[j] = p;
+          diag(j) = work.valuePtr()[p];
+        }
+    Eigen::VectorXd rowsum = Eigen::VectorXd::Zero(n);
+    for (int k = 0; k < A.outerSize(); ++k)
+      for (SpMat::InnerIterator it(A, k); it; ++it) rowsum(it.row()) += std::abs(it.value());
+    anorm = n ? rowsum.maxCoeff() : 0.0;
+  }
+
+  bool ensureAnalyzed() {
+    if (!analyzed) analyzed = chol.analyze(work);
+    return analyzed;
+  }
+
+  double gscale(const Eigen::VectorXd& c, const Eigen::VectorXd& x) const {
+    const double s = anorm * std::max(x.size() ? x.lpNorm<Eigen::Infinity>() : 0.0, 1.0) +
+                     (c.size() ? c.lpNorm<Eigen::Infinity>() : 0.0);
+    return s > 0.0 ? s : 1.0;
+  }
+
+  bool factorDiagonal(const Eigen::VectorXd& d) {
+    std::copy(lowValues.data(), lowValues.data() + lowValues.size(), work.valuePtr());
+    for (Eigen::Index j = 0; j < d.size(); ++j) work.valuePtr()[diagPos[j]] += d(j);
+    return ensureAnalyzed() && chol.factorize(work);
+  }
+
+  // One PDAS run from `state` (0 free, -1 at lo, +1 at hi; original numbering). Returns 1 when
+  // the sets repeat (converged), 0 when they cycle or the step budget is spent, -1 on failure.
+  int pdas(const Eigen::VectorXd& c, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+           std::vector<signed char>& state, Eigen::VectorXd& x, int maxSteps, int& steps,
+           double tol, std::string& why) {
+    const Eigen::Index n = x.size();
+    const Eigen::VectorXd cp = perm * c, lop = perm * lo, hip = perm * hi;
+    std::vector<signed char> sp(n);
+    for (Eigen::Index i = 0; i < n; ++i) sp[perm.indices()(i)] = state[i];
+    std::set<std::size_t> seen;
+    auto signature = [&]() {
+      std::size_t h = 1469598103934665603ull;
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (sp[i]) h = (h ^ (std::size_t(i) * 2 + (sp[i] > 0))) * 1099511628211ull;
+      return h;
+    };
+    Eigen::VectorXd xs(n), r(n), g(n), xp(n);
+    std::vector<int> toActive, toFree;
+    bool fresh = true;  // factor must be built from sp
+    int rc = 0;
+    for (;;) {
+      if (!seen.insert(signature()).second) {
+        why = "active set cycled";
+        rc = 0;
+        break;
+      }
+      if (steps >= maxSteps) {
+        why = "active set did not settle";
+        rc = 0;
+        break;
+      }
+      ++steps;
+      if (fresh) {
+        const auto tb = std::chrono::steady_clock::now();
+        const bool built = factor.build(sp);
+        tBuild += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+        if (!built) {
+          why = "factorization failed (matrix not positive definite)";
+          rc = -1;
+          break;
+        }
+        fresh = false;
+      }
+      for (Eigen::Index i = 0; i < n; ++i) xs(i) = sp[i] < 0 ? lop(i) : sp[i] > 0 ? hip(i) : 0.0;
+      r.noalias() = -(Ap * xs);
+      r -= cp;
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (sp[i]) r(i) = xs(i);
+      if (!factor.solve(r, xp)) {
+        why = "solve failed";
+        rc = -1;
+        break;
+      }
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (sp[i]) xp(i) = xs(i);
+      g.noalias() = Ap * xp;
+      g += cp;
+      const double gs = gscale(c, xp);
+      // thresholds: ignore changes the tolerance cannot see, so rounding does not flip sets
+      const double epsx = 0.1 * tol, epsg = 0.1 * tol * gs;
+      toActive.clear();
+      toFree.clear();
+      bool switched = false;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        signed char s = sp[i];
+        if (s == 0) {
+          if (xp(i) < lop(i) - epsx * std::max(1.0, std::abs(lop(i))))
+            s = -1;
+          else if (xp(i) > hip(i) + epsx * std::max(1.0, std::abs(hip(i))))
+            s = 1;
+        } else if (s < 0 && g(i) < -epsg) {
+          s = 0;
+        } else if (s > 0 && g(i) > epsg) {
+          s = 0;
+        }
+        if (s == sp[i]) continue;
+        if (sp[i] == 0)
+          toActive.push_back(static_cast<int>(i));
+        else if (s == 0)
+          toFree.push_back(static_cast<int>(i));
+        else
+          switched = true;
+        sp[i] = s;
+      }
+      if (std::getenv("SCADFORM_QP_TRACE")) {
+        std::size_t act = 0;
+        for (Eigen::Index i = 0; i < n; ++i) act += sp[i] != 0;
+        std::fprintf(stderr, "pdas step %d: active %zu, +%zu -%zu, %s\n", steps, act,
+                     toActive.size(), toFree.size(), fresh ? "fresh" : "updated");
+      }
+      if (toActive.empty() && toFree.empty() && !switched) {
+        rc = 1;
+        break;
+      }
+      // few changes: modify the factor; many: refactorize (cheaper than thousands of updates)
+      const std::size_t changes = toActive.size() + toFree.size();
+      if (changes > static_cast<std::size_t>(updateLimit)) {
+        fresh = true;
+        continue;
+      }
+      bool okUpdate = true;
+      const auto tu = std::chrono::steady_clock::now();
+      for (int k : toActive) okUpdate = okUpdate && factor.activate(k);
+      for (int k : toFree) sp[k] = 1;  // still identity rows in the factor
+      for (int k : toFree) {
+        sp[k] = 0;
+        okUpdate = okUpdate && factor.release(k, sp);
+      }
+      tUpdate += std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
+      if (!okUpdate) fresh = true;
+    }
+    x = perm.inverse() * xp;
+    for (Eigen::Index i = 0; i < n; ++i) state[i] = sp[perm.indices()(i)];
+    if (std::getenv("SCADFORM_QP_TRACE"))
+      std::fprintf(stderr, "pdas: build %.3fs, updates %.3fs\n", tBuild, tUpdate);
+    return rc;
+  }
+
+  // Mehrotra predictor-corrector interior point. Returns false on numerical failure.
+  bool ipm(const Eigen::VectorXd& c, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+           Eigen::VectorXd& x, Eigen::VectorXd& zl, Eigen::VectorXd& zu, int maxSteps, int& steps,
+           double tol, std::string& why) {
+    const Eigen::Index n = x.size();
+    Eigen::Array<bool, Eigen::Dynamic, 1> hasL(n), hasU(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      hasL(i) = std::isfinite(lo(i));
+      hasU(i) = std::isfinite(hi(i));
+    }
+    int m = 0;
+    for (Eigen::Index i = 0; i < n; ++i) m += hasL(i) + hasU(i);
+    // interior start near the warm start
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double l = lo(i), h = hi(i);
+      const double width = (hasL(i) && hasU(i)) ? h - l : 1.0;
+      const double margin = 0.05 * width;
+      if (hasL(i)) x(i) = std::max(x(i), l + margin);
+      if (hasU(i)) x(i) = std::min(x(i), h - margin);
+    }
+    Eigen::VectorXd g = A * x + c;
+    const double gs0 = gscale(c, x);
+    zl = Eigen::VectorXd::Zero(n);
+    zu = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (hasL(i)) zl(i) = std::max(g(i), 0.0) + 1e-2 * gs0;
+      if (hasU(i)) zu(i) = std::max(-g(i), 0.0) + 1e-2 * gs0;
+    }
+    if (m == 0) m = 1;
+    Eigen::VectorXd sl(n), su(n), d(n), rhs(n), dx(n), dzl(n), dzu(n);
+    for (;;) {
+      g.noalias() = A * x;
+      g += c;
+      double mu = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        sl(i) = hasL(i) ? x(i) - lo(i) : 1.0;
+        su(i) = hasU(i) ? hi(i) - x(i) : 1.0;
+        mu += (hasL(i) ? sl(i) * zl(i) : 0.0) + (hasU(i) ? su(i) * zu(i) : 0.0);
+      }
+      mu /= m;
+      const double gs = gscale(c, x);
+      const Eigen::VectorXd rd = g - zl + zu;
+      if (mu / gs < 1e-3 * tol && rd.lpNorm<Eigen::Infinity>() / gs < 1e-3 * tol) return true;
+      if (steps >= maxSteps) {
+        why = "interior point ran out of steps";
+        return true;  // the caller polishes and checks the residual anyway
+      }
+      ++steps;
+      for (Eigen::Index i = 0; i < n; ++i)
+        d(i) = (hasL(i) ? zl(i) / sl(i) : 0.0) + (hasU(i) ? zu(i) / su(i) : 0.0);
+      if (!factorDiagonal(d)) {
+        why = "interior point factorization failed";
+        return false;
+      }
+      auto direction = [&](const Eigen::VectorXd& cl, const Eigen::VectorXd& cu) {
+        // complementarity targets: sl*zl -> cl, su*zu -> cu
+        for (Eigen::Index i = 0; i < n; ++i) {
+          rhs(i) = -rd(i);
+          if (hasL(i)) rhs(i) += (cl(i) - sl(i) * zl(i)) / sl(i);
+          if (hasU(i)) rhs(i) -= (cu(i) - su(i) * zu(i)) / su(i);
+        }
+        dx = chol.solve(rhs);
+        for (Eigen::Index i = 0; i < n; ++i) {
+          dzl(i) = hasL(i) ? (cl(i) - sl(i) * zl(i) - zl(i) * dx(i)) / sl(i) : 0.0;
+          dzu(i) = hasU(i) ? (cu(i) - su(i) * zu(i) + zu(i) * dx(i)) / su(i) : 0.0;
+        }
+      };
+      auto maxStep = [&]() {
+        double a = 1.0;
+        for (Eigen::Index i = 0; i < n; ++i) {
+          if (hasL(i)) {
+            if (dx(i) < 0) a = std::min(a, -sl(i) / dx(i));
+            if (dzl(i) < 0) a = std::min(a, -zl(i) / dzl(i));
+          }
+          if (hasU(i)) {
+            if (dx(i) > 0) a = std::min(a, su(i) / dx(i));
+            if (dzu(i) < 0) a = std::min(a, -zu(i) / dzu(i));
+          }
+        }
+        return a;
+      };
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+      direction(zero, zero);  // affine predictor
+      const double aaff = maxStep();
+      double muaff = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (hasL(i)) muaff += (sl(i) + aaff * dx(i)) * (zl(i) + aaff * dzl(i));
+        if (hasU(i)) muaff += (su(i) - aaff * dx(i)) * (zu(i) + aaff * dzu(i));
+      }
+      muaff /= m;
+      const double sigma = std::pow(std::max(muaff, 0.0) / mu, 3.0);
+      Eigen::VectorXd cl(n), cu(n);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        cl(i) = sigma * mu - dx(i) * dzl(i);
+        cu(i) = sigma * mu + dx(i) * dzu(i);
+      }
+      direction(cl, cu);  // corrector
+      const double a = std::min(1.0, 0.995 * maxStep());
+      x += a * dx;
+      zl += a * dzl;
+      zu += a * dzu;
+      if (!x.allFinite()) {
+        why = "interior point diverged";
+        return false;
+      }
+    }
+  }
+};
+
+BoxQPSolver::BoxQPSolver(const SpMat& A) : impl_(new Impl(A)) {}
+BoxQPSolver::~BoxQPSolver() = default;
+
+BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& lo,
+                               const Eigen::VectorXd& hi, Eigen::VectorXd& x,
+                               const BoxQPOptions& opt) {
+  Impl& s = *impl_;
+  BoxQPResult res;
+  const Eigen::Index n = s.A.rows();
+  if (c.size() != n || lo.size() != n || hi.size() != n) {
+    res.message = "dimension mismatch";
+    return res;
+  }
+  if (x.size() != n) x = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (lo(i) > hi(i)) {
+      res.message = "empty box (lo > hi)";
+      return res;
+    }
+  auto finish = [&](const std::string& how) {
+    res.iterations = res.pdasIterations + res.ipmIterations;
+    res.residual = kktResidual(s.A, c, lo, hi, x);
+    res.ok = res.residual <= opt.tolerance && x.allFinite();
+    std::ostringstream m;
+    m << how << "; " << res.pdasIterations << " active-set step(s), " << res.ipmIterations
+      << " interior-point step(s), KKT residual " << res.residual;
+    if (!res.ok) m << " > tolerance " << opt.tolerance;
+    res.message = m.str();
+    return res;
+  };
+  // warm start already optimal?
+  if (kktResidual(s.A, c, lo, hi, x) <= 1e-3 * opt.tolerance) return finish("warm start optimal");
+
+  std::vector<signed char> state(n, 0);
+  for (Eigen::Index i = 0; i < n; ++i) state[i] = x(i) < lo(i) ? -1 : x(i) > hi(i) ? 1 : 0;
+  std::string why;
+  const int pdasBudget = std::max(1, opt.maxIterations / 2);
+  int rc = s.pdas(c, lo, hi, state, x, pdasBudget, res.pdasIterations, opt.tolerance, why);
+  if (rc == 1) {
+    const double r = kktResidual(s.A, c, lo, hi, x);
+    if (r <= opt.tolerance) return finish("primal-dual active set converged");
+    why = "active set settled with KKT residual above tolerance";
+  }
+  if (rc < 0) return finish(why);
+  // fallback: interior point, then polish with PDAS from its active sets
+  const std::string pdasWhy = why;
+  Eigen::VectorXd zl, zu;
+  const int ipmBudget = std::max(1, opt.maxIterations - res.pdasIterations);
+  if (!s.ipm(c, lo, hi, x, zl, zu, ipmBudget, res.ipmIterations, opt.tolerance, why))
+    return finish(pdasWhy + "; " + why);
+  const Eigen::VectorXd xip = x;
+  const double gs = s.gscale(c, x);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    state[i] = 0;
+    if (std::isfinite(lo(i)) && (x(i) - lo(i)) * gs < zl(i)) state[i] = -1;
+    if (std::isfinite(hi(i)) && (hi(i) - x(i)) * gs < zu(i)) state[i] = 1;
+  }
+  int polish = 0;
+  rc = s.pdas(c, lo, hi, state, x, 20, polish, opt.tolerance, why);
+  res.pdasIterations += polish;
+  if (rc == 1 && kktResidual(s.A, c, lo, hi, x) <= opt.tolerance)
+    return finish(pdasWhy + "; interior point + active-set polish converged");
+  // polish failed: keep the interior point (clipped onto the box) if it is good enough
+  x = xip.cwiseMax(lo).cwiseMin(hi);
+  return finish(pdasWhy + "; interior point (polish: " + why + ")");
+}
+
+}  // namespace deform

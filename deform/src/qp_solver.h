@@ -1,0 +1,77 @@
+// Box-constrained convex QP solver used by the bounded biharmonic weights (private header).
+// The algorithm is described at the top of qp_solver.cpp.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Sparse>
+#include <memory>
+#include <string>
+
+namespace deform {
+
+/// min 1/2 x' A x + c' x  subject to  lo <= x <= hi, with A symmetric positive definite.
+struct BoxQPOptions {
+  double tolerance = 1e-8;  ///< relative KKT tolerance (see kktResidual)
+  int maxIterations = 200;  ///< factorizations per problem before giving up (reported, not silent)
+  bool verbose = false;
+};
+
+struct BoxQPResult {
+  bool ok = false;
+  int iterations = 0;      ///< numeric factorizations used (PDAS steps + interior point steps)
+  int pdasIterations = 0;  ///< primal-dual active set steps
+  int ipmIterations = 0;   ///< interior point steps (0 unless PDAS needed the fallback)
+  double residual = 0.0;   ///< relative KKT residual of the returned x
+  std::string message;
+};
+
+/// Relative KKT residual of x for the box QP: the largest of
+///   stationarity      |g_i| on free variables (lo < x < hi), g = A x + c,
+///   dual feasibility  max(0, -g_i) at a lower bound, max(0, g_i) at an upper bound,
+///   primal feasibility max(0, lo_i - x_i, x_i - hi_i) (relative to max(1, |bounds|)),
+///   complementarity   |min(x_i - lo_i, hi_i - x_i) * g_i| on variables not at a bound,
+/// with gradient terms divided by gscale = ||A||_inf * max(||x||_inf, 1) + ||c||_inf.
+/// `atBound` marks variables the solver placed exactly at a bound (their g is a multiplier).
+double kktResidual(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& c,
+                   const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const Eigen::VectorXd& x);
+
+/// A reusable solver for one matrix A and many (c, lo, hi). Not thread-safe: use one per thread
+/// (each owns its factorization workspaces and keeps its symbolic analysis across solves).
+class BoxQPSolver {
+ public:
+  /// A must stay alive while the solver is used. Only its lower triangle is read.
+  explicit BoxQPSolver(const Eigen::SparseMatrix<double>& A);
+  ~BoxQPSolver();
+  BoxQPSolver(const BoxQPSolver&) = delete;
+  BoxQPSolver& operator=(const BoxQPSolver&) = delete;
+
+  /// x on input: a warm start (e.g. the unconstrained minimizer; clipped into the box).
+  BoxQPResult solve(const Eigen::VectorXd& c, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                    Eigen::VectorXd& x, const BoxQPOptions& opt);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Sparse Cholesky of an SPD matrix, CHOLMOD (supernodal) when available; analysis kept so that
+/// factorize() of a matrix with the same pattern costs only the numeric phase.
+class SparseCholesky {
+ public:
+  SparseCholesky();
+  ~SparseCholesky();
+  SparseCholesky(const SparseCholesky&) = delete;
+  SparseCholesky& operator=(const SparseCholesky&) = delete;
+  /// Symbolic analysis of A's pattern (lower triangle).
+  bool analyze(const Eigen::SparseMatrix<double>& A);
+  /// Numeric factorization; A has the analyzed pattern. False when A is not positive definite.
+  bool factorize(const Eigen::SparseMatrix<double>& A);
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace deform
