@@ -23,13 +23,29 @@ struct Param {
   std::string text;
   std::vector<Param> list;
 
-  static Param makeNumber(double d) { Param p; p.kind = Kind::Number; p.number = d; return p; }
-  static Param makeBool(bool b) { Param p; p.kind = Kind::Bool; p.boolean = b; return p; }
+  static Param makeNumber(double d) {
+    Param p;
+    p.kind = Kind::Number;
+    p.number = d;
+    return p;
+  }
+  static Param makeBool(bool b) {
+    Param p;
+    p.kind = Kind::Bool;
+    p.boolean = b;
+    return p;
+  }
   static Param makeString(std::string s) {
-    Param p; p.kind = Kind::String; p.text = std::move(s); return p;
+    Param p;
+    p.kind = Kind::String;
+    p.text = std::move(s);
+    return p;
   }
   static Param makeList(std::vector<Param> l) {
-    Param p; p.kind = Kind::List; p.list = std::move(l); return p;
+    Param p;
+    p.kind = Kind::List;
+    p.list = std::move(l);
+    return p;
   }
 };
 
@@ -54,16 +70,18 @@ enum class Severity { Echo, Warning, Error, Trace, Deprecated, Plain };
 using MessageSink = std::function<void(Severity, const std::string& line)>;
 
 struct RunOptions {
-  std::string file;                  // the main .scad file
-  std::vector<std::string> defines;  // -D name=value, in command-line order
+  std::string file;                      // the main .scad file
+  std::vector<std::string> defines;      // -D name=value, in command-line order
   std::vector<std::string> libraryPath;  // include/use search path (after the file's folder)
 };
 
 struct RunResult {
-  /// 0: ran; 1: a parse error or an ERROR that stops evaluation (openscad's exit codes
-  /// for .echo export).
+  /// openscad's exit code for .echo export: 1 for a parse error or an unreadable main file;
+  /// 0 otherwise, even when an ERROR (failed assert, recursion) stopped evaluation.
   int exitCode = 0;
   bool parsed = false;
+  /// An ERROR stopped evaluation (the root then has no children, as openscad exports nothing).
+  bool evaluationError = false;
   NodePtr root;  // the top-level node (openscad's implicit root group), null on parse error
 };
 

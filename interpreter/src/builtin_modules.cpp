@@ -1,0 +1,785 @@
+// Builtin modules: argument resolution into Nodes whose parameters are those openscad's
+// `.csg` dump prints, in its order (transforms become one 4x4 `multmatrix`).
+#include <cmath>
+#include <map>
+
+#include "evaluator.h"
+
+namespace scad {
+
+namespace {
+
+Param toParam(const Value& v) {
+  switch (v.type()) {
+    case ValueType::Bool:
+      return Param::makeBool(v.toBool());
+    case ValueType::Number:
+      return Param::makeNumber(v.toDouble());
+    case ValueType::String:
+      return Param::makeString(v.str());
+    case ValueType::Vector: {
+      std::vector<Param> list;
+      for (const Value& x : v.vec()) list.push_back(toParam(x));
+      return Param::makeList(std::move(list));
+    }
+    default:
+      return Param();
+  }
+}
+
+Param vec(std::initializer_list<double> xs) {
+  std::vector<Param> list;
+  for (double x : xs) list.push_back(Param::makeNumber(x));
+  return Param::makeList(std::move(list));
+}
+
+// Call arguments matched to a module's parameter names (positional in order, then named).
+class Args {
+ public:
+  Args(const Arguments& args, std::initializer_list<const char*> positional) {
+    size_t i = 0;
+    std::vector<const char*> names(positional);
+    for (const CallArgument& a : args) {
+      if (a.name.empty()) {
+        if (i < names.size()) values_[names[i]] = a.value;
+        ++i;
+      } else {
+        values_[a.name] = a.value;
+      }
+    }
+  }
+  const Value* get(const std::string& name) const {
+    auto it = values_.find(name);
+    return it == values_.end() ? nullptr : &it->second;
+  }
+  bool has(const std::string& name) const { return get(name) != nullptr; }
+  double number(const std::string& name, double dflt) const {
+    const Value* v = get(name);
+    double d;
+    return v && v->getDouble(d) ? d : dflt;
+  }
+  bool boolean(const std::string& name, bool dflt) const {
+    const Value* v = get(name);
+    return v && !v->isUndef() ? v->toBool() : dflt;
+  }
+
+ private:
+  std::map<std::string, Value> values_;
+};
+
+NodePtr node(const char* name) {
+  auto n = std::make_shared<Node>();
+  n->name = name;
+  return n;
+}
+
+void addFragments(Evaluator& ev, Node& n) {
+  auto num = [&](const char* name, double dflt) {
+    Value v = ev.dynamicValue(name);
+    double d;
+    return v.getDouble(d) ? d : dflt;
+  };
+  n.params.emplace_back("$fn", Param::makeNumber(num("$fn", 0)));
+  n.params.emplace_back("$fa", Param::makeNumber(num("$fa", 12)));
+  n.params.emplace_back("$fs", Param::makeNumber(num("$fs", 2)));
+}
+
+bool numbers(const Value& v, size_t n, double* out) {
+  if (!v.isVector() || v.vec().size() < n) return false;
+  for (size_t i = 0; i < n; ++i)
+    if (!v.vec()[i].getDouble(out[i])) return false;
+  return true;
+}
+
+using Matrix = std::array<std::array<double, 4>, 4>;
+
+Matrix identity() {
+  Matrix m{};
+  for (int i = 0; i < 4; ++i) m[i][i] = 1;
+  return m;
+}
+
+Matrix multiply(const Matrix& a, const Matrix& b) {
+  Matrix r{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) r[i][j] += a[i][k] * b[k][j];
+  return r;
+}
+
+NodePtr matrixNode(const Matrix& m) {
+  auto n = node("multmatrix");
+  std::vector<Param> rows;
+  for (const auto& row : m) rows.push_back(vec({row[0], row[1], row[2], row[3]}));
+  n->params.emplace_back("", Param::makeList(std::move(rows)));
+  return n;
+}
+
+NodePtr withChildren(NodePtr n, Evaluator& ev, const ast::ModuleInstantiation& inst,
+                     const ContextPtr& ctx) {
+  n->children = ev.instantiateChildren(inst, ctx);
+  return n;
+}
+
+// ---- 3D primitives
+
+NodePtr cube(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
+             const ContextPtr&) {
+  Args a(args, {"size", "center"});
+  double s[3] = {1, 1, 1};
+  if (const Value* v = a.get("size")) {
+    double d;
+    if (v->getDouble(d))
+      s[0] = s[1] = s[2] = d;
+    else
+      numbers(*v, 3, s);
+  }
+  auto n = node("cube");
+  n->params.emplace_back("size", vec({s[0], s[1], s[2]}));
+  n->params.emplace_back("center", Param::makeBool(a.boolean("center", false)));
+  return n;
+}
+
+NodePtr sphere(Evaluator& ev, const ast::ModuleInstantiation&, const Arguments& args,
+               const ContextPtr&) {
+  Args a(args, {"r"});
+  double r = 1;
+  if (a.has("d"))
+    r = a.number("d", 2) / 2;
+  else
+    r = a.number("r", 1);
+  auto n = node("sphere");
+  addFragments(ev, *n);
+  n->params.emplace_back("r", Param::makeNumber(r));
+  return n;
+}
+
+NodePtr cylinder(Evaluator& ev, const ast::ModuleInstantiation&, const Arguments& args,
+                 const ContextPtr&) {
+  Args a(args, {"h", "r1", "r2", "center"});
+  double h = a.number("h", 1);
+  double r = a.has("d") ? a.number("d", 2) / 2 : a.number("r", 1);
+  double r1 = a.has("d1") ? a.number("d1", 2) / 2 : a.number("r1", r);
+  double r2 = a.has("d2") ? a.number("d2", 2) / 2 : a.number("r2", r);
+  auto n = node("cylinder");
+  addFragments(ev, *n);
+  n->params.emplace_back("h", Param::makeNumber(h));
+  n->params.emplace_back("r1", Param::makeNumber(r1));
+  n->params.emplace_back("r2", Param::makeNumber(r2));
+  n->params.emplace_back("center", Param::makeBool(a.boolean("center", false)));
+  return n;
+}
+
+NodePtr polyhedron(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
+                   const ContextPtr&) {
+  Args a(args, {"points", "faces", "convexity"});
+  auto n = node("polyhedron");
+  const Value* pts = a.get("points");
+  const Value* faces = a.get("faces");
+  if (!faces) faces = a.get("triangles");
+  n->params.emplace_back("points", pts ? toParam(*pts) : Param());
+  n->params.emplace_back("faces", faces ? toParam(*faces) : Param());
+  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
+  return n;
+}
+
+// ---- 2D primitives
+
+NodePtr square(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
+               const ContextPtr&) {
+  Args a(args, {"size", "center"});
+  double s[2] = {1, 1};
+  if (const Value* v = a.get("size")) {
+    double d;
+    if (v->getDouble(d))
+      s[0] = s[1] = d;
+    else
+      numbers(*v, 2, s);
+  }
+  auto n = node("square");
+  n->params.emplace_back("size", vec({s[0], s[1]}));
+  n->params.emplace_back("center", Param::makeBool(a.boolean("center", false)));
+  return n;
+}
+
+NodePtr circle(Evaluator& ev, const ast::ModuleInstantiation&, const Arguments& args,
+               const ContextPtr&) {
+  Args a(args, {"r"});
+  double r = a.has("d") ? a.number("d", 2) / 2 : a.number("r", 1);
+  auto n = node("circle");
+  addFragments(ev, *n);
+  n->params.emplace_back("r", Param::makeNumber(r));
+  return n;
+}
+
+NodePtr polygon(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
+                const ContextPtr&) {
+  Args a(args, {"points", "paths", "convexity"});
+  auto n = node("polygon");
+  const Value* pts = a.get("points");
+  const Value* paths = a.get("paths");
+  n->params.emplace_back("points", pts ? toParam(*pts) : Param());
+  n->params.emplace_back("paths", paths ? toParam(*paths) : Param());
+  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
+  return n;
+}
+
+NodePtr text(Evaluator& ev, const ast::ModuleInstantiation&, const Arguments& args,
+             const ContextPtr&) {
+  Args a(args, {"text", "size", "font", "halign", "valign", "spacing", "direction", "language",
+                "script"});
+  auto str = [&](const char* k, const char* dflt) {
+    const Value* v = a.get(k);
+    return Param::makeString(v && v->isString() ? v->str() : std::string(dflt));
+  };
+  auto n = node("text");
+  n->params.emplace_back("text", str("text", ""));
+  n->params.emplace_back("size", Param::makeNumber(a.number("size", 10)));
+  n->params.emplace_back("spacing", Param::makeNumber(a.number("spacing", 1)));
+  n->params.emplace_back("font", str("font", ""));
+  n->params.emplace_back("direction", str("direction", "ltr"));
+  n->params.emplace_back("language", str("language", "en"));
+  n->params.emplace_back("script", str("script", "Latn"));
+  n->params.emplace_back("halign", str("halign", "left"));
+  n->params.emplace_back("valign", str("valign", "baseline"));
+  addFragments(ev, *n);
+  return n;
+}
+
+NodePtr importFile(Evaluator& ev, const Arguments& args, const char* deprecatedName,
+                   const ast::ModuleInstantiation& inst) {
+  if (deprecatedName)
+    ev.log().message(Severity::Deprecated,
+                     std::string(deprecatedName) +
+                         "() will be removed in future releases. Use import() instead.",
+                     &inst.loc);
+  Args a(args, {"file", "layer", "convexity", "origin", "scale"});
+  const Value* f = a.get("file");
+  const Value* layer = a.get("layer");
+  auto n = node("import");
+  n->params.emplace_back("file", Param::makeString(f && f->isString() ? f->str() : ""));
+  n->params.emplace_back("layer",
+                         Param::makeString(layer && layer->isString() ? layer->str() : ""));
+  double o[2] = {0, 0};
+  if (const Value* v = a.get("origin")) numbers(*v, 2, o);
+  n->params.emplace_back("origin", vec({o[0], o[1]}));
+  n->params.emplace_back("scale", Param::makeNumber(a.number("scale", 1)));
+  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
+  addFragments(ev, *n);
+  n->params.emplace_back("timestamp", Param::makeNumber(0));
+  return n;
+}
+
+NodePtr import(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+               const ContextPtr&) {
+  return importFile(ev, args, nullptr, inst);
+}
+NodePtr importStl(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                  const ContextPtr&) {
+  return importFile(ev, args, "import_stl", inst);
+}
+NodePtr importOff(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                  const ContextPtr&) {
+  return importFile(ev, args, "import_off", inst);
+}
+NodePtr importDxf(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                  const ContextPtr&) {
+  return importFile(ev, args, "import_dxf", inst);
+}
+
+NodePtr surface(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
+                const ContextPtr&) {
+  Args a(args, {"file", "center", "convexity"});
+  const Value* f = a.get("file");
+  auto n = node("surface");
+  n->params.emplace_back("file", Param::makeString(f && f->isString() ? f->str() : ""));
+  n->params.emplace_back("center", Param::makeBool(a.boolean("center", false)));
+  n->params.emplace_back("invert", Param::makeBool(a.boolean("invert", false)));
+  n->params.emplace_back("timestamp", Param::makeNumber(0));
+  return n;
+}
+
+// ---- transforms
+
+NodePtr translate(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                  const ContextPtr& ctx) {
+  Args a(args, {"v"});
+  Matrix m = identity();
+  double v[3] = {0, 0, 0};
+  if (const Value* x = a.get("v")) {
+    if (x->isVector())
+      for (size_t i = 0; i < 3 && i < x->vec().size(); ++i) {
+        double d;
+        if (x->vec()[i].getDouble(d)) v[i] = d;
+      }
+  }
+  for (int i = 0; i < 3; ++i) m[i][3] = v[i];
+  return withChildren(matrixNode(m), ev, inst, ctx);
+}
+
+Matrix rotationX(double a) {
+  Matrix m = identity();
+  double c = cos_degrees(a), s = sin_degrees(a);
+  m[1][1] = c, m[1][2] = -s, m[2][1] = s, m[2][2] = c;
+  return m;
+}
+Matrix rotationY(double a) {
+  Matrix m = identity();
+  double c = cos_degrees(a), s = sin_degrees(a);
+  m[0][0] = c, m[0][2] = s, m[2][0] = -s, m[2][2] = c;
+  return m;
+}
+Matrix rotationZ(double a) {
+  Matrix m = identity();
+  double c = cos_degrees(a), s = sin_degrees(a);
+  m[0][0] = c, m[0][1] = -s, m[1][0] = s, m[1][1] = c;
+  return m;
+}
+
+NodePtr rotate(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+               const ContextPtr& ctx) {
+  Args a(args, {"a", "v"});
+  Matrix m = identity();
+  const Value* av = a.get("a");
+  if (av && av->isVector()) {
+    double r[3] = {0, 0, 0};
+    for (size_t i = 0; i < 3 && i < av->vec().size(); ++i) {
+      double d;
+      if (av->vec()[i].getDouble(d)) r[i] = d;
+    }
+    m = multiply(rotationZ(r[2]), multiply(rotationY(r[1]), rotationX(r[0])));
+  } else {
+    double angle = 0;
+    if (av) av->getDouble(angle);
+    double axis[3] = {0, 0, 1};
+    const Value* vv = a.get("v");
+    if (vv && numbers(*vv, 3, axis)) {
+      double len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+      if (len > 0) {
+        for (double& x : axis) x /= len;
+      } else {
+        axis[0] = 0, axis[1] = 0, axis[2] = 1;
+      }
+    }
+    double c = cos_degrees(angle), s = sin_degrees(angle), t = 1 - c;
+    double x = axis[0], y = axis[1], z = axis[2];
+    m[0][0] = t * x * x + c, m[0][1] = t * x * y - s * z, m[0][2] = t * x * z + s * y;
+    m[1][0] = t * x * y + s * z, m[1][1] = t * y * y + c, m[1][2] = t * y * z - s * x;
+    m[2][0] = t * x * z - s * y, m[2][1] = t * y * z + s * x, m[2][2] = t * z * z + c;
+  }
+  return withChildren(matrixNode(m), ev, inst, ctx);
+}
+
+NodePtr scale(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+              const ContextPtr& ctx) {
+  Args a(args, {"v"});
+  double s[3] = {1, 1, 1};
+  if (const Value* v = a.get("v")) {
+    double d;
+    if (v->getDouble(d))
+      s[0] = s[1] = s[2] = d;
+    else if (v->isVector())
+      for (size_t i = 0; i < 3 && i < v->vec().size(); ++i)
+        if (v->vec()[i].getDouble(d)) s[i] = d;
+  }
+  Matrix m = identity();
+  for (int i = 0; i < 3; ++i) m[i][i] = s[i];
+  return withChildren(matrixNode(m), ev, inst, ctx);
+}
+
+NodePtr mirror(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+               const ContextPtr& ctx) {
+  Args a(args, {"v"});
+  double v[3] = {1, 0, 0};
+  if (const Value* x = a.get("v")) {
+    v[0] = v[1] = v[2] = 0;
+    if (x->isVector())
+      for (size_t i = 0; i < 3 && i < x->vec().size(); ++i) {
+        double d;
+        if (x->vec()[i].getDouble(d)) v[i] = d;
+      }
+  }
+  Matrix m = identity();
+  double len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  if (len2 > 0) {
+    double len = std::sqrt(len2);
+    double n[3] = {v[0] / len, v[1] / len, v[2] / len};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] = (i == j ? 1.0 : 0.0) - 2 * n[i] * n[j];
+  }
+  return withChildren(matrixNode(m), ev, inst, ctx);
+}
+
+NodePtr multmatrix(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                   const ContextPtr& ctx) {
+  Args a(args, {"m"});
+  Matrix m = identity();
+  if (const Value* v = a.get("m")) {
+    if (v->isVector())
+      for (size_t i = 0; i < 4 && i < v->vec().size(); ++i) {
+        const Value& row = v->vec()[i];
+        if (!row.isVector()) continue;
+        for (size_t j = 0; j < 4 && j < row.vec().size(); ++j) {
+          double d;
+          if (row.vec()[j].getDouble(d)) m[i][j] = d;
+        }
+      }
+  }
+  return withChildren(matrixNode(m), ev, inst, ctx);
+}
+
+NodePtr resize(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+               const ContextPtr& ctx) {
+  Args a(args, {"newsize", "auto", "convexity"});
+  double s[3] = {0, 0, 0};
+  if (const Value* v = a.get("newsize")) {
+    double d;
+    if (v->getDouble(d))
+      s[0] = s[1] = s[2] = d;
+    else if (v->isVector())
+      for (size_t i = 0; i < 3 && i < v->vec().size(); ++i)
+        if (v->vec()[i].getDouble(d)) s[i] = d;
+  }
+  double au[3] = {0, 0, 0};
+  if (const Value* v = a.get("auto")) {
+    if (v->isBool())
+      au[0] = au[1] = au[2] = v->toBool();
+    else if (v->isVector())
+      for (size_t i = 0; i < 3 && i < v->vec().size(); ++i) au[i] = v->vec()[i].toBool();
+  }
+  auto n = node("resize");
+  n->params.emplace_back("newsize", vec({s[0], s[1], s[2]}));
+  n->params.emplace_back("auto", vec({au[0], au[1], au[2]}));
+  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 0)));
+  return withChildren(n, ev, inst, ctx);
+}
+
+NodePtr color(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+              const ContextPtr& ctx);
+
+NodePtr offset(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+               const ContextPtr& ctx) {
+  Args a(args, {"r"});
+  auto n = node("offset");
+  if (a.has("r") || !a.has("delta")) {
+    n->params.emplace_back("r", Param::makeNumber(a.number("r", 1)));
+  } else {
+    n->params.emplace_back("delta", Param::makeNumber(a.number("delta", 1)));
+    n->params.emplace_back("chamfer", Param::makeBool(a.boolean("chamfer", false)));
+  }
+  addFragments(ev, *n);
+  return withChildren(n, ev, inst, ctx);
+}
+
+template <const char* Name>
+NodePtr plain(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments&,
+              const ContextPtr& ctx) {
+  return withChildren(node(Name), ev, inst, ctx);
+}
+
+template <const char* Name, int DefaultConvexity>
+NodePtr withConvexity(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                      const ContextPtr& ctx) {
+  Args a(args, {"convexity"});
+  auto n = node(Name);
+  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", DefaultConvexity)));
+  return withChildren(n, ev, inst, ctx);
+}
+
+constexpr char kUnion[] = "union";
+constexpr char kDifference[] = "difference";
+constexpr char kIntersection[] = "intersection";
+constexpr char kHull[] = "hull";
+constexpr char kGroup[] = "group";
+constexpr char kMinkowski[] = "minkowski";
+constexpr char kRender[] = "render";
+
+NodePtr linearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                      const ContextPtr& ctx) {
+  Args a(args, {"height"});
+  auto n = node("linear_extrude");
+  if (const Value* f = a.get("file")) n->params.emplace_back("file", toParam(*f));
+  n->params.emplace_back("height", Param::makeNumber(a.number("height", 100)));
+  n->params.emplace_back("center", Param::makeBool(a.boolean("center", false)));
+  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
+  double twist = a.number("twist", 0);
+  if (twist != 0) n->params.emplace_back("twist", Param::makeNumber(twist));
+  if (a.has("slices") || twist != 0)
+    if (a.has("slices")) n->params.emplace_back("slices", Param::makeNumber(a.number("slices", 1)));
+  double s[2] = {1, 1};
+  if (const Value* v = a.get("scale")) {
+    double d;
+    if (v->getDouble(d))
+      s[0] = s[1] = d;
+    else
+      numbers(*v, 2, s);
+  }
+  n->params.emplace_back("scale", vec({s[0], s[1]}));
+  addFragments(ev, *n);
+  return withChildren(n, ev, inst, ctx);
+}
+
+NodePtr rotateExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                      const ContextPtr& ctx) {
+  Args a(args, {"angle"});
+  auto n = node("rotate_extrude");
+  n->params.emplace_back("angle", Param::makeNumber(a.number("angle", 360)));
+  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 2)));
+  addFragments(ev, *n);
+  return withChildren(n, ev, inst, ctx);
+}
+
+NodePtr dxfLinearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                         const ContextPtr& ctx) {
+  ev.log().message(Severity::Deprecated,
+                   "dxf_linear_extrude() will be removed in future releases. Use "
+                   "linear_extrude() instead.",
+                   &inst.loc);
+  return linearExtrude(ev, inst, args, ctx);
+}
+
+NodePtr dxfRotateExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                         const ContextPtr& ctx) {
+  ev.log().message(Severity::Deprecated,
+                   "dxf_rotate_extrude() will be removed in future releases. Use "
+                   "rotate_extrude() instead.",
+                   &inst.loc);
+  return rotateExtrude(ev, inst, args, ctx);
+}
+
+NodePtr projection(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                   const ContextPtr& ctx) {
+  Args a(args, {"cut"});
+  auto n = node("projection");
+  n->params.emplace_back("cut", Param::makeBool(a.boolean("cut", false)));
+  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 0)));
+  return withChildren(n, ev, inst, ctx);
+}
+
+// SVG/CSS colour keywords (the table openscad's color() accepts), as 0xRRGGBB.
+const std::map<std::string, unsigned>& colorTable() {
+  static const std::map<std::string, unsigned> table = {
+      {"aliceblue", 0xF0F8FF},
+      {"antiquewhite", 0xFAEBD7},
+      {"aqua", 0x00FFFF},
+      {"aquamarine", 0x7FFFD4},
+      {"azure", 0xF0FFFF},
+      {"beige", 0xF5F5DC},
+      {"bisque", 0xFFE4C4},
+      {"black", 0x000000},
+      {"blanchedalmond", 0xFFEBCD},
+      {"blue", 0x0000FF},
+      {"blueviolet", 0x8A2BE2},
+      {"brown", 0xA52A2A},
+      {"burlywood", 0xDEB887},
+      {"cadetblue", 0x5F9EA0},
+      {"chartreuse", 0x7FFF00},
+      {"chocolate", 0xD2691E},
+      {"coral", 0xFF7F50},
+      {"cornflowerblue", 0x6495ED},
+      {"cornsilk", 0xFFF8DC},
+      {"crimson", 0xDC143C},
+      {"cyan", 0x00FFFF},
+      {"darkblue", 0x00008B},
+      {"darkcyan", 0x008B8B},
+      {"darkgoldenrod", 0xB8860B},
+      {"darkgray", 0xA9A9A9},
+      {"darkgreen", 0x006400},
+      {"darkgrey", 0xA9A9A9},
+      {"darkkhaki", 0xBDB76B},
+      {"darkmagenta", 0x8B008B},
+      {"darkolivegreen", 0x556B2F},
+      {"darkorange", 0xFF8C00},
+      {"darkorchid", 0x9932CC},
+      {"darkred", 0x8B0000},
+      {"darksalmon", 0xE9967A},
+      {"darkseagreen", 0x8FBC8F},
+      {"darkslateblue", 0x483D8B},
+      {"darkslategray", 0x2F4F4F},
+      {"darkslategrey", 0x2F4F4F},
+      {"darkturquoise", 0x00CED1},
+      {"darkviolet", 0x9400D3},
+      {"deeppink", 0xFF1493},
+      {"deepskyblue", 0x00BFFF},
+      {"dimgray", 0x696969},
+      {"dimgrey", 0x696969},
+      {"dodgerblue", 0x1E90FF},
+      {"firebrick", 0xB22222},
+      {"floralwhite", 0xFFFAF0},
+      {"forestgreen", 0x228B22},
+      {"fuchsia", 0xFF00FF},
+      {"gainsboro", 0xDCDCDC},
+      {"ghostwhite", 0xF8F8FF},
+      {"gold", 0xFFD700},
+      {"goldenrod", 0xDAA520},
+      {"gray", 0x808080},
+      {"grey", 0x808080},
+      {"green", 0x008000},
+      {"greenyellow", 0xADFF2F},
+      {"honeydew", 0xF0FFF0},
+      {"hotpink", 0xFF69B4},
+      {"indianred", 0xCD5C5C},
+      {"indigo", 0x4B0082},
+      {"ivory", 0xFFFFF0},
+      {"khaki", 0xF0E68C},
+      {"lavender", 0xE6E6FA},
+      {"lavenderblush", 0xFFF0F5},
+      {"lawngreen", 0x7CFC00},
+      {"lemonchiffon", 0xFFFACD},
+      {"lightblue", 0xADD8E6},
+      {"lightcoral", 0xF08080},
+      {"lightcyan", 0xE0FFFF},
+      {"lightgoldenrodyellow", 0xFAFAD2},
+      {"lightgray", 0xD3D3D3},
+      {"lightgreen", 0x90EE90},
+      {"lightgrey", 0xD3D3D3},
+      {"lightpink", 0xFFB6C1},
+      {"lightsalmon", 0xFFA07A},
+      {"lightseagreen", 0x20B2AA},
+      {"lightskyblue", 0x87CEFA},
+      {"lightslategray", 0x778899},
+      {"lightslategrey", 0x778899},
+      {"lightsteelblue", 0xB0C4DE},
+      {"lightyellow", 0xFFFFE0},
+      {"lime", 0x00FF00},
+      {"limegreen", 0x32CD32},
+      {"linen", 0xFAF0E6},
+      {"magenta", 0xFF00FF},
+      {"maroon", 0x800000},
+      {"mediumaquamarine", 0x66CDAA},
+      {"mediumblue", 0x0000CD},
+      {"mediumorchid", 0xBA55D3},
+      {"mediumpurple", 0x9370DB},
+      {"mediumseagreen", 0x3CB371},
+      {"mediumslateblue", 0x7B68EE},
+      {"mediumspringgreen", 0x00FA9A},
+      {"mediumturquoise", 0x48D1CC},
+      {"mediumvioletred", 0xC71585},
+      {"midnightblue", 0x191970},
+      {"mintcream", 0xF5FFFA},
+      {"mistyrose", 0xFFE4E1},
+      {"moccasin", 0xFFE4B5},
+      {"navajowhite", 0xFFDEAD},
+      {"navy", 0x000080},
+      {"oldlace", 0xFDF5E6},
+      {"olive", 0x808000},
+      {"olivedrab", 0x6B8E23},
+      {"orange", 0xFFA500},
+      {"orangered", 0xFF4500},
+      {"orchid", 0xDA70D6},
+      {"palegoldenrod", 0xEEE8AA},
+      {"palegreen", 0x98FB98},
+      {"paleturquoise", 0xAFEEEE},
+      {"palevioletred", 0xDB7093},
+      {"papayawhip", 0xFFEFD5},
+      {"peachpuff", 0xFFDAB9},
+      {"peru", 0xCD853F},
+      {"pink", 0xFFC0CB},
+      {"plum", 0xDDA0DD},
+      {"powderblue", 0xB0E0E6},
+      {"purple", 0x800080},
+      {"rebeccapurple", 0x663399},
+      {"red", 0xFF0000},
+      {"rosybrown", 0xBC8F8F},
+      {"royalblue", 0x4169E1},
+      {"saddlebrown", 0x8B4513},
+      {"salmon", 0xFA8072},
+      {"sandybrown", 0xF4A460},
+      {"seagreen", 0x2E8B57},
+      {"seashell", 0xFFF5EE},
+      {"sienna", 0xA0522D},
+      {"silver", 0xC0C0C0},
+      {"skyblue", 0x87CEEB},
+      {"slateblue", 0x6A5ACD},
+      {"slategray", 0x708090},
+      {"slategrey", 0x708090},
+      {"snow", 0xFFFAFA},
+      {"springgreen", 0x00FF7F},
+      {"steelblue", 0x4682B4},
+      {"tan", 0xD2B48C},
+      {"teal", 0x008080},
+      {"thistle", 0xD8BFD8},
+      {"tomato", 0xFF6347},
+      {"turquoise", 0x40E0D0},
+      {"violet", 0xEE82EE},
+      {"wheat", 0xF5DEB3},
+      {"white", 0xFFFFFF},
+      {"whitesmoke", 0xF5F5F5},
+      {"yellow", 0xFFFF00},
+      {"yellowgreen", 0x9ACD32},
+  };
+  return table;
+}
+
+NodePtr color(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+              const ContextPtr& ctx) {
+  Args a(args, {"c", "alpha"});
+  double rgba[4] = {-1, -1, -1, 1};
+  if (const Value* c = a.get("c")) {
+    if (c->isVector()) {
+      for (size_t i = 0; i < 4 && i < c->vec().size(); ++i) {
+        double d;
+        if (c->vec()[i].getDouble(d)) rgba[i] = d;
+      }
+    } else if (c->isString()) {
+      std::string name;
+      for (char ch : c->str()) name += char(std::tolower(static_cast<unsigned char>(ch)));
+      auto it = colorTable().find(name);
+      if (it != colorTable().end()) {
+        rgba[0] = double((it->second >> 16) & 0xFF) / 255.0;
+        rgba[1] = double((it->second >> 8) & 0xFF) / 255.0;
+        rgba[2] = double(it->second & 0xFF) / 255.0;
+      } else {
+        ev.log().warning("Unable to parse color \"" + c->str() + "\"", inst.loc);
+      }
+    }
+  }
+  if (a.has("alpha")) rgba[3] = a.number("alpha", 1);
+  auto n = node("color");
+  n->params.emplace_back("", vec({rgba[0], rgba[1], rgba[2], rgba[3]}));
+  return withChildren(n, ev, inst, ctx);
+}
+
+}  // namespace
+
+BuiltinModule findBuiltinModule(const std::string& name) {
+  static const std::map<std::string, BuiltinModule> modules = {
+      {"cube", cube},
+      {"sphere", sphere},
+      {"cylinder", cylinder},
+      {"polyhedron", polyhedron},
+      {"square", square},
+      {"circle", circle},
+      {"polygon", polygon},
+      {"text", text},
+      {"import", import},
+      {"import_stl", importStl},
+      {"import_off", importOff},
+      {"import_dxf", importDxf},
+      {"surface", surface},
+      {"translate", translate},
+      {"rotate", rotate},
+      {"scale", scale},
+      {"mirror", mirror},
+      {"multmatrix", multmatrix},
+      {"resize", resize},
+      {"color", color},
+      {"offset", offset},
+      {"union", plain<kUnion>},
+      {"difference", plain<kDifference>},
+      {"intersection", plain<kIntersection>},
+      {"hull", plain<kHull>},
+      {"group", plain<kGroup>},
+      {"minkowski", withConvexity<kMinkowski, 0>},
+      {"render", withConvexity<kRender, 1>},
+      {"linear_extrude", linearExtrude},
+      {"rotate_extrude", rotateExtrude},
+      {"dxf_linear_extrude", dxfLinearExtrude},
+      {"dxf_rotate_extrude", dxfRotateExtrude},
+      {"projection", projection},
+  };
+  auto it = modules.find(name);
+  return it == modules.end() ? nullptr : it->second;
+}
+
+}  // namespace scad

@@ -1,0 +1,975 @@
+// The evaluator: see evaluator.h for the design notes.
+#include "evaluator.h"
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+
+namespace scad {
+
+#ifdef SCAD_NO_BUILTIN_FUNCTIONS
+BuiltinFunction findBuiltinFunction(const std::string&) { return nullptr; }
+#endif
+
+namespace {
+
+// Stack budget, calibrated against openscad 2021.01 on Debian (8 MB stack): a plain
+// recursive function fails at a depth of about 8,600 calls, a recursive module whose body is
+// an `if` at about 3,460 levels (two instantiations per level).
+constexpr long kStackBudget = 8600L * 100;
+constexpr int kFunctionUnits = 100;
+constexpr int kModuleUnits = 124;
+// Expression nesting beyond this depth is an error rather than a native stack overflow.
+constexpr int kMaxExprDepth = 200000;
+// openscad's limits on loops.
+constexpr uint64_t kMaxLoopElements = 1000000;
+constexpr unsigned kMaxTailCalls = 1000000;
+constexpr unsigned kMaxCForIterations = 1000000;
+
+// Non-owning pointer to an AST node: the AST outlives every Value made during a run.
+std::shared_ptr<const ast::Expr> alias(const ast::Expr& e) {
+  return std::shared_ptr<const ast::Expr>(std::shared_ptr<const ast::Expr>(), &e);
+}
+
+// The element count openscad 2021.01 prints in "too many elements (N)": the count itself
+// while it fits in 32 bits, then its 32-bit saturation, then the step count modulo 2^32
+// (what its unsigned conversions produce).
+uint64_t printedElementCount(uint64_t n) {
+  const uint64_t max32 = 4294967295ULL;
+  if (n <= max32) return n;
+  uint64_t steps = n - 1;
+  if (steps <= max32 + 1) return max32;
+  return steps & max32;
+}
+
+struct UnitsGuard {
+  long& units;
+  int amount;
+  ~UnitsGuard() { units -= amount; }
+};
+
+struct DynamicMark {
+  std::vector<const Context*>& stack;
+  size_t size;
+  ~DynamicMark() { stack.resize(size); }
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------- names and tables
+
+Evaluator::Evaluator(Log& log, std::string mainFile) : log_(log), mainFile_(std::move(mainFile)) {
+  symFn = intern("$fn");
+  symFa = intern("$fa");
+  symFs = intern("$fs");
+  symChildren = intern("$children");
+  symParentModules = intern("$parent_modules");
+}
+
+Sym Evaluator::intern(const std::string& name) {
+  auto it = internTable_.find(name);
+  if (it != internTable_.end()) return it->second;
+  Sym s = Sym(names_.size());
+  names_.push_back(name.empty() ? std::string(" ") : name);
+  internTable_.emplace(name, s);
+  return s;
+}
+
+const ScopeTable& Evaluator::table(const ast::Scope& scope) {
+  auto it = tables_.find(&scope);
+  if (it != tables_.end()) return *it->second;
+  auto t = std::make_unique<ScopeTable>();
+  for (const auto& f : scope.functions) t->functions[sym(f->name)] = f.get();
+  for (const auto& m : scope.modules) t->modules[sym(m->name)] = m.get();
+  std::unordered_map<Sym, size_t> position;
+  for (const ast::Assignment& a : scope.assignments) {
+    Sym s = sym(a.name);
+    auto p = position.find(s);
+    if (p == position.end()) {
+      position.emplace(s, t->assignments.size());
+      bool dollar = isDollar(s);
+      if (dollar) t->hasDollarAssignment = true;
+      t->assignments.push_back(ScopeTable::Hoisted{s, dollar, &a});
+    } else {
+      t->assignments[p->second].assignment = &a;
+    }
+  }
+  const ScopeTable& ref = *t;
+  tables_.emplace(&scope, std::move(t));
+  return ref;
+}
+
+// ---------------------------------------------------------------- contexts
+
+ContextPtr Evaluator::makeRootContext() {
+  auto root = std::make_shared<Context>(nullptr);
+  root->add(symFn, Value(0.0), true);
+  root->add(symFa, Value(12.0), true);
+  root->add(symFs, Value(2.0), true);
+  root->add(intern("$t"), Value(0.0), true);
+  root->add(intern("$preview"), Value(true), true);
+  ValueList zero{Value(0.0), Value(0.0), Value(0.0)};
+  root->add(intern("$vpr"), Value(zero), true);
+  root->add(intern("$vpt"), Value(zero), true);
+  root->add(intern("$vpd"), Value(500.0), true);
+  root->add(intern("$vpf"), Value(22.5), true);
+  root->add(intern("PI"), Value(M_PI), false);
+  dynamic_.push_back(root.get());
+  return root;
+}
+
+ContextPtr Evaluator::makeFileContext(const ast::Scope& scope, const ConstContextPtr& parent,
+                                      const std::vector<ScopeTable::Hoisted>* assignments,
+                                      std::vector<ConstContextPtr> used) {
+  auto c = std::make_shared<Context>(parent);
+  const ScopeTable& t = table(scope);
+  c->defs = &t;
+  c->used = std::move(used);
+  const auto& list = assignments ? *assignments : t.assignments;
+  for (const auto& h : list)
+    if (h.dollar) c->hasDollar = true;
+  // The file context stays on the dynamic stack for the whole run (run() owns the order).
+  if (c->hasDollar) dynamic_.push_back(c.get());
+  for (const auto& h : list) {
+    Value v = h.assignment->expr ? eval(*h.assignment->expr, c) : Value();
+    c->set(h.sym, std::move(v), h.dollar);
+  }
+  return c;
+}
+
+Value Evaluator::lookupVariable(Sym s, const Context& c, const ast::Location& loc, bool silent) {
+  if (isDollar(s)) {
+    for (size_t i = dynamic_.size(); i-- > 0;)
+      if (const Value* v = dynamic_[i]->find(s)) return *v;
+  } else {
+    for (const Context* p = &c; p; p = p->parent.get())
+      if (const Value* v = p->find(s)) return *v;
+  }
+  if (!silent) log_.warning("Ignoring unknown variable '" + names_[s] + "'", loc);
+  return Value();
+}
+
+Value Evaluator::dynamicValue(const char* n) {
+  Sym s = intern(n);
+  for (size_t i = dynamic_.size(); i-- > 0;)
+    if (const Value* v = dynamic_[i]->find(s)) return *v;
+  return Value();
+}
+
+const ast::FunctionDefinition* Evaluator::findFunction(Sym s, const Context& c,
+                                                       ConstContextPtr& where) {
+  for (const Context* p = &c; p; p = p->parent.get()) {
+    if (p->defs) {
+      auto it = p->defs->functions.find(s);
+      if (it != p->defs->functions.end()) {
+        where = p->shared_from_this();
+        return it->second;
+      }
+    }
+    for (auto u = p->used.rbegin(); u != p->used.rend(); ++u) {
+      if (const auto* f = findFunction(s, **u, where)) return f;
+    }
+  }
+  return nullptr;
+}
+
+const ast::ModuleDefinition* Evaluator::findModule(Sym s, const Context& c,
+                                                   ConstContextPtr& where) {
+  for (const Context* p = &c; p; p = p->parent.get()) {
+    if (p->defs) {
+      auto it = p->defs->modules.find(s);
+      if (it != p->defs->modules.end()) {
+        where = p->shared_from_this();
+        return it->second;
+      }
+    }
+    for (auto u = p->used.rbegin(); u != p->used.rend(); ++u) {
+      if (const auto* m = findModule(s, **u, where)) return m;
+    }
+  }
+  return nullptr;
+}
+
+const Context* Evaluator::findModuleContext(const Context& c) {
+  for (const Context* p = &c; p; p = p->parent.get())
+    if (p->instantiation) return p;
+  return nullptr;
+}
+
+// ---------------------------------------------------------------- diagnostics
+
+void Evaluator::fail(const std::string& text, const ast::Location& loc) {
+  log_.message(Severity::Error, text, &loc);
+  throw EvalError{};
+}
+
+void Evaluator::trace(EvalError& e, const std::string& calleeName, const ast::Location& loc) {
+  if (e.traceDepth > 0) {
+    log_.message(Severity::Trace, "called by '" + calleeName + "'", &loc);
+    e.traceDepth--;
+  }
+}
+
+void Evaluator::enterFrame(int units, const std::string& kind, const std::string& fname,
+                           const ast::Location& loc) {
+  if (stackUnits_ + units > kStackBudget)
+    fail("Recursion detected calling " + kind + " '" + fname + "'", loc);
+  stackUnits_ += units;
+}
+
+// ---------------------------------------------------------------- expressions
+
+template <typename F>
+bool Evaluator::iterate(const Value& v, const ast::Location& loc, F&& f) {
+  switch (v.type()) {
+    case ValueType::Range: {
+      const RangeValue& r = v.range();
+      uint64_t n = r.numValues();
+      if (n >= kMaxLoopElements) {
+        log_.warning("Bad range parameter in for statement: too many elements (" +
+                         std::to_string(printedElementCount(n)) + ")",
+                     loc);
+        return false;
+      }
+      for (uint64_t i = 0; i < n; ++i) f(Value(r.at(i)));
+      return true;
+    }
+    case ValueType::Vector: {
+      auto keep = v.vecPtr();
+      for (const Value& x : *keep) f(x);
+      return true;
+    }
+    case ValueType::String: {
+      const std::string& s = v.str();
+      size_t i = 0;
+      while (i < s.size()) {
+        size_t len = 1;
+        unsigned char ch = static_cast<unsigned char>(s[i]);
+        if (ch >= 0xF0)
+          len = 4;
+        else if (ch >= 0xE0)
+          len = 3;
+        else if (ch >= 0xC0)
+          len = 2;
+        if (i + len > s.size()) len = s.size() - i;
+        f(Value(s.substr(i, len)));
+        i += len;
+      }
+      return true;
+    }
+    case ValueType::Undef:
+      return true;
+    default:
+      f(v);
+      return true;
+  }
+}
+
+Value Evaluator::eval(const ast::Expr& e, const ContextPtr& c) {
+  struct Depth {
+    int& d;
+    ~Depth() { --d; }
+  } depth{++exprDepth_};
+  if (exprDepth_ > kMaxExprDepth) {
+    exprDepth_ = 0;  // let the error path evaluate what it needs
+    log_.message(Severity::Error, "Expression nested too deeply", &e.loc);
+    throw EvalError{};
+  }
+  using K = ast::ExprKind;
+  switch (e.kind) {
+    case K::Undef:
+      return Value();
+    case K::Bool:
+      return Value(e.boolValue);
+    case K::Number:
+      return Value(e.number);
+    case K::String: {
+      auto it = literals_.find(&e);
+      if (it != literals_.end()) return it->second;
+      Value v(e.text);
+      literals_.emplace(&e, v);
+      return v;
+    }
+    case K::Identifier:
+      return lookupVariable(sym(e.text), *c, e.loc);
+    case K::Vector:
+      return evalVector(e, c);
+    case K::Range: {
+      Value b = eval(*e.operands[0], c);
+      double bd, sd = 1, ed;
+      if (!b.getDouble(bd)) return Value();
+      if (e.operands.size() == 3) {
+        Value s = eval(*e.operands[1], c);
+        Value en = eval(*e.operands[2], c);
+        if (!s.getDouble(sd) || !en.getDouble(ed)) return Value();
+        return Value(RangeValue{bd, sd, ed});
+      }
+      Value en = eval(*e.operands[1], c);
+      if (!en.getDouble(ed)) return Value();
+      if (bd > ed) {
+        log_.message(Severity::Deprecated,
+                     "Using ranges of the form [begin:end] with begin value greater than the "
+                     "end value is deprecated",
+                     &e.loc);
+        std::swap(bd, ed);
+      }
+      return Value(RangeValue{bd, 1.0, ed});
+    }
+    case K::Unary:
+      return unaryOp(e.op, eval(*e.operands[0], c), log_, e.loc);
+    case K::Binary: {
+      if (e.op == ast::Op::And) {
+        if (!eval(*e.operands[0], c).toBool()) return Value(false);
+        return Value(eval(*e.operands[1], c).toBool());
+      }
+      if (e.op == ast::Op::Or) {
+        if (eval(*e.operands[0], c).toBool()) return Value(true);
+        return Value(eval(*e.operands[1], c).toBool());
+      }
+      Value a = eval(*e.operands[0], c);
+      Value b = eval(*e.operands[1], c);
+      return binaryOp(e.op, a, b, log_, e.loc);
+    }
+    case K::Ternary:
+      return eval(*e.operands[eval(*e.operands[0], c).toBool() ? 1 : 2], c);
+    case K::Call:
+      return evalCall(e, c);
+    case K::Index: {
+      Value v = eval(*e.operands[0], c);
+      Value i = eval(*e.operands[1], c);
+      return indexOp(v, i, log_, e.loc);
+    }
+    case K::Member:
+      return memberOp(eval(*e.operands[0], c), e.text);
+    case K::Let: {
+      auto lc = std::make_shared<Context>(c);
+      DynamicMark mark{dynamic_, dynamic_.size()};
+      assignSequential(e.args, lc);
+      return eval(*e.operands[0], lc);
+    }
+    case K::Assert:
+      doAssert(e.args, c, e.loc, nullptr);
+      return e.operands.empty() ? Value() : eval(*e.operands[0], c);
+    case K::Echo:
+      doEcho(e.args, c);
+      return e.operands.empty() ? Value() : eval(*e.operands[0], c);
+    case K::FunctionLiteral:
+      return Value(FunctionValue{alias(e), c});
+    case K::LcFor:
+    case K::LcForC:
+    case K::LcIf:
+    case K::LcEach:
+    case K::LcLet: {
+      // Only valid inside a vector; evaluate as a one-element-list context.
+      ValueList out;
+      evalListElement(e, c, out);
+      return Value(std::move(out));
+    }
+  }
+  return Value();
+}
+
+void Evaluator::assignSequential(const ast::AssignmentList& args, const ContextPtr& c) {
+  for (const ast::Assignment& a : args) {
+    Sym s = sym(a.name);
+    if (c->find(s)) {
+      log_.warning("Ignoring duplicate variable assignment " + a.name + " = " +
+                       (a.expr ? printExpr(*a.expr) : std::string("undef")),
+                   a.loc);
+      continue;
+    }
+    Value v = a.expr ? eval(*a.expr, c) : Value();
+    bool dollar = isDollar(s);
+    bool wasDollar = c->hasDollar;
+    c->add(s, std::move(v), dollar);
+    if (dollar && !wasDollar) dynamic_.push_back(c.get());
+  }
+}
+
+Value Evaluator::evalVector(const ast::Expr& e, const ContextPtr& c) {
+  ValueList out;
+  out.reserve(e.operands.size());
+  for (const auto& op : e.operands) {
+    switch (op->kind) {
+      case ast::ExprKind::LcFor:
+      case ast::ExprKind::LcForC:
+      case ast::ExprKind::LcIf:
+      case ast::ExprKind::LcEach:
+      case ast::ExprKind::LcLet:
+        evalListElement(*op, c, out);
+        break;
+      default:
+        out.push_back(eval(*op, c));
+    }
+  }
+  return Value(std::move(out));
+}
+
+void Evaluator::evalListElement(const ast::Expr& e, const ContextPtr& c, ValueList& out) {
+  using K = ast::ExprKind;
+  switch (e.kind) {
+    case K::LcFor: {
+      const ast::Expr& body = *e.operands[0];
+      std::function<void(size_t, const ContextPtr&)> loop = [&](size_t i, const ContextPtr& ctx) {
+        if (i == e.args.size()) {
+          evalListElement(body, ctx, out);
+          return;
+        }
+        const ast::Assignment& a = e.args[i];
+        Value seq = a.expr ? eval(*a.expr, ctx) : Value();
+        Sym s = sym(a.name);
+        bool dollar = isDollar(s);
+        ContextPtr lc = std::make_shared<Context>(ctx);
+        iterate(seq, e.loc, [&](const Value& v) {
+          if (lc.use_count() != 1) lc = std::make_shared<Context>(ctx);
+          lc->set(s, v, dollar);
+          DynamicScope ds(*this, lc.get());
+          loop(i + 1, lc);
+        });
+      };
+      loop(0, c);
+      return;
+    }
+    case K::LcForC: {
+      auto lc = std::make_shared<Context>(c);
+      DynamicMark mark{dynamic_, dynamic_.size()};
+      assignSequential(e.args, lc);
+      unsigned counter = 0;
+      while (eval(*e.operands[0], lc).toBool()) {
+        evalListElement(*e.operands[1], lc, out);
+        if (counter++ == kMaxCForIterations) fail("For loop counter exceeded limit", e.loc);
+        auto next = std::make_shared<Context>(lc);
+        assignSequential(e.args2, next);
+        auto updated = std::make_shared<Context>(c);
+        updated->vars = lc->vars;
+        updated->hasDollar = lc->hasDollar;
+        for (Binding& b : next->vars) updated->set(b.sym, std::move(b.value), isDollar(b.sym));
+        dynamic_.resize(mark.size);
+        lc = std::move(updated);
+        if (lc->hasDollar) dynamic_.push_back(lc.get());
+      }
+      return;
+    }
+    case K::LcIf: {
+      if (eval(*e.operands[0], c).toBool())
+        evalListElement(*e.operands[1], c, out);
+      else if (e.operands.size() > 2)
+        evalListElement(*e.operands[2], c, out);
+      return;
+    }
+    case K::LcEach: {
+      Value v = eval(*e.operands[0], c);
+      if (v.isVector()) {
+        auto keep = v.vecPtr();
+        out.insert(out.end(), keep->begin(), keep->end());
+      } else if (v.isRange() || v.isString()) {
+        iterate(v, e.loc, [&](const Value& x) { out.push_back(x); });
+      } else if (!v.isUndef()) {
+        out.push_back(v);
+      }
+      return;
+    }
+    case K::LcLet: {
+      auto lc = std::make_shared<Context>(c);
+      DynamicMark mark{dynamic_, dynamic_.size()};
+      assignSequential(e.args, lc);
+      evalListElement(*e.operands[0], lc, out);
+      return;
+    }
+    default:
+      out.push_back(eval(e, c));
+  }
+}
+
+void Evaluator::doEcho(const ast::AssignmentList& args, const ContextPtr& c) {
+  std::string text;
+  bool first = true;
+  for (const ast::Assignment& a : args) {
+    Value v = a.expr ? eval(*a.expr, c) : Value();
+    if (!first) text += ", ";
+    first = false;
+    if (!a.name.empty()) {
+      text += a.name;
+      text += " = ";
+    }
+    v.appendEcho(text);
+  }
+  log_.echo(text);
+}
+
+void Evaluator::doAssert(const ast::AssignmentList& args, const ContextPtr& c,
+                         const ast::Location& loc, const char*) {
+  const ast::Assignment* cond = nullptr;
+  const ast::Assignment* msg = nullptr;
+  size_t positional = 0;
+  for (const ast::Assignment& a : args) {
+    if (a.name.empty()) {
+      if (positional == 0)
+        cond = &a;
+      else if (positional == 1)
+        msg = &a;
+      ++positional;
+    } else if (a.name == "condition") {
+      cond = &a;
+    } else if (a.name == "message") {
+      msg = &a;
+    }
+  }
+  Value ok = cond && cond->expr ? eval(*cond->expr, c) : Value();
+  if (ok.toBool()) return;
+  std::string text = "Assertion '";
+  text += cond && cond->expr ? printExpr(*cond->expr) : std::string("undef");
+  text += "' failed";
+  if (msg && msg->expr) {
+    Value m = eval(*msg->expr, c);
+    text += ": ";
+    text += m.toEchoString();
+  }
+  fail(text, loc);
+}
+
+Arguments Evaluator::evalArguments(const ast::AssignmentList& args, const ContextPtr& c) {
+  Arguments out;
+  out.reserve(args.size());
+  for (const ast::Assignment& a : args)
+    out.push_back(CallArgument{a.name, a.expr ? eval(*a.expr, c) : Value()});
+  return out;
+}
+
+Value Evaluator::callParentModule(const Arguments& args, const ast::Location& loc) {
+  double n = 1;
+  if (!args.empty()) {
+    if (!args[0].value.getDouble(n)) return Value();
+  }
+  if (n < 0) {
+    log_.warning("Negative parent module index (" + formatNumber(n) + ") not allowed", loc);
+    return Value();
+  }
+  size_t size = moduleStack_.size();
+  if (n >= double(size)) {
+    log_.warning("Parent module index (" + formatNumber(n) +
+                     ") greater than the number of modules on the stack",
+                 loc);
+    return Value();
+  }
+  return Value(moduleStack_[size - 1 - size_t(n)]);
+}
+
+Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
+  const ast::Expr& callee = *e.operands[0];
+  if (callee.kind == ast::ExprKind::Identifier) {
+    Sym s = sym(callee.text);
+    Value var = lookupVariable(s, *c, callee.loc, true);
+    if (var.isFunction()) {
+      const FunctionValue& f = var.function();
+      return callFunction(callee.text, f.literal->args, f.literal->operands[0].get(), f.closure, e,
+                          c);
+    }
+    ConstContextPtr where;
+    if (const ast::FunctionDefinition* def = findFunction(s, *c, where))
+      return callFunction(def->name, def->params, def->body.get(), where, e, c);
+    if (callee.text == "parent_module") return callParentModule(evalArguments(e.args, c), e.loc);
+    if (BuiltinFunction fn = findBuiltinFunction(callee.text)) {
+      Arguments args = evalArguments(e.args, c);
+      return fn(args, log_, e.loc);
+    }
+    log_.warning("Ignoring unknown function '" + callee.text + "'", e.loc);
+    return Value();
+  }
+  Value f = eval(callee, c);
+  if (!f.isFunction()) {
+    log_.warning(std::string("Can't call function on ") + f.typeName(), e.loc);
+    return Value();
+  }
+  const FunctionValue& fv = f.function();
+  return callFunction("function", fv.literal->args, fv.literal->operands[0].get(), fv.closure, e,
+                      c);
+}
+
+void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
+                               const ConstContextPtr& defCtx, const ast::AssignmentList& callArgs,
+                               const ContextPtr& caller, const ast::Location& callLoc) {
+  // Defaults first, evaluated in the definition's context (they do not see other parameters).
+  ContextPtr defMutable = std::const_pointer_cast<Context>(defCtx);
+  for (const ast::Assignment& p : params) {
+    Sym s = sym(p.name);
+    fc.add(s, p.expr ? eval(*p.expr, defMutable) : Value(), isDollar(s));
+  }
+  // Resolve call arguments to parameter names, with openscad's warnings.
+  const ast::Assignment* resolvedSmall[16];
+  std::vector<std::pair<Sym, const ast::Assignment*>> resolved;
+  resolved.reserve(callArgs.size());
+  (void)resolvedSmall;
+  size_t positional = 0;
+  bool tooMany = false;
+  for (const ast::Assignment& a : callArgs) {
+    if (a.name.empty()) {
+      if (positional < params.size()) {
+        Sym s = sym(params[positional++].name);
+        bool found = false;
+        for (auto& r : resolved)
+          if (r.first == s) {
+            r.second = &a;
+            found = true;
+          }
+        if (!found) resolved.emplace_back(s, &a);
+      } else if (!tooMany) {
+        log_.warning("Too many unnamed arguments supplied", callLoc);
+        tooMany = true;
+      }
+    } else {
+      Sym s = sym(a.name);
+      bool found = false;
+      for (auto& r : resolved)
+        if (r.first == s) {
+          r.second = &a;
+          found = true;
+        }
+      if (found) {
+        log_.warning("argument " + a.name + " supplied more than once", callLoc);
+      } else {
+        bool isParam = false;
+        for (const ast::Assignment& p : params)
+          if (p.name == a.name) isParam = true;
+        if (!isParam && !isDollar(s))
+          log_.warning("variable " + a.name + " not specified as parameter", callLoc);
+        resolved.emplace_back(s, &a);
+      }
+    }
+  }
+  for (const auto& r : resolved) {
+    Value v = r.second->expr ? eval(*r.second->expr, caller) : Value();
+    fc.set(r.first, std::move(v), isDollar(r.first));
+  }
+}
+
+Value Evaluator::callFunction(const std::string& fname, const ast::AssignmentList& params,
+                              const ast::Expr* body, const ConstContextPtr& defCtx,
+                              const ast::Expr& callExpr, const ContextPtr& caller) {
+  enterFrame(kFunctionUnits, "function", fname, callExpr.loc);
+  UnitsGuard units{stackUnits_, kFunctionUnits};
+  try {
+    auto fc = std::make_shared<Context>(defCtx);
+    bindParameters(*fc, params, defCtx, callExpr.args, caller, callExpr.loc);
+    unsigned counter = 0;
+    while (true) {
+      DynamicMark mark{dynamic_, dynamic_.size()};
+      if (fc->hasDollar) dynamic_.push_back(fc.get());
+      ContextPtr lc = fc;
+      const ast::Expr* x = body;
+      const ast::Expr* tail = nullptr;
+      Value result;
+      while (x) {
+        using K = ast::ExprKind;
+        if (x->kind == K::Ternary) {
+          x = x->operands[eval(*x->operands[0], lc).toBool() ? 1 : 2].get();
+        } else if (x->kind == K::Let) {
+          auto next = std::make_shared<Context>(lc);
+          assignSequential(x->args, next);
+          lc = std::move(next);
+          x = x->operands[0].get();
+        } else if (x->kind == K::Assert) {
+          doAssert(x->args, lc, x->loc, nullptr);
+          x = x->operands.empty() ? nullptr : x->operands[0].get();
+        } else if (x->kind == K::Echo) {
+          doEcho(x->args, lc);
+          x = x->operands.empty() ? nullptr : x->operands[0].get();
+        } else if (x->kind == K::Call && fname != "function" &&
+                   x->operands[0]->kind == K::Identifier && x->operands[0]->text == fname) {
+          tail = x;
+          break;
+        } else {
+          result = eval(*x, lc);
+          break;
+        }
+      }
+      if (!tail) return result;
+      auto next = std::make_shared<Context>(defCtx);
+      bindParameters(*next, params, defCtx, tail->args, lc, tail->loc);
+      fc = std::move(next);
+      if (counter++ == kMaxTailCalls)
+        fail("Recursion detected calling function '" + fname + "'", tail->loc);
+    }
+  } catch (EvalError& err) {
+    trace(err, fname, callExpr.loc);
+    throw;
+  }
+}
+
+// ---------------------------------------------------------------- instantiation
+
+void Evaluator::evalHoisted(const ScopeTable& t, Context& c) {
+  ContextPtr self = c.shared_from_this();
+  for (const auto& h : t.assignments) {
+    Value v = h.assignment->expr ? eval(*h.assignment->expr, self) : Value();
+    c.set(h.sym, std::move(v), h.dollar);
+  }
+}
+
+void Evaluator::evalScope(const ast::Scope& scope, const ContextPtr& parent,
+                          std::vector<NodePtr>& out) {
+  if (scope.assignments.empty() && scope.functions.empty() && scope.modules.empty()) {
+    for (const auto& inst : scope.children) instantiate(*inst, parent, out);
+    return;
+  }
+  const ScopeTable& t = table(scope);
+  auto c = std::make_shared<Context>(parent);
+  c->defs = &t;
+  c->hasDollar = t.hasDollarAssignment;
+  DynamicScope ds(*this, c.get());
+  evalHoisted(t, *c);
+  for (const auto& inst : scope.children) instantiate(*inst, c, out);
+}
+
+std::vector<NodePtr> Evaluator::instantiateChildren(const ast::ModuleInstantiation& inst,
+                                                    const ContextPtr& ctx) {
+  std::vector<NodePtr> out;
+  if (inst.scope) evalScope(*inst.scope, ctx, out);
+  return out;
+}
+
+namespace {
+NodePtr makeNode(const std::string& name, const ast::ModuleInstantiation& inst) {
+  auto n = std::make_shared<Node>();
+  n->name = name;
+  n->loc = inst.loc;
+  n->isRoot = inst.isRoot;
+  n->isHighlight = inst.isHighlight;
+  n->isBackground = inst.isBackground;
+  return n;
+}
+}  // namespace
+
+void Evaluator::instantiate(const ast::ModuleInstantiation& inst, const ContextPtr& c,
+                            std::vector<NodePtr>& out) {
+  const std::string& n = inst.name;
+  try {
+    Sym s = sym(n);
+    ConstContextPtr where;
+    if (const ast::ModuleDefinition* def = findModule(s, *c, where)) {
+      instantiateUserModule(*def, where, inst, c, out);
+      return;
+    }
+    if (n == "if") {
+      Value cond = inst.args.empty() || !inst.args[0].expr ? Value() : eval(*inst.args[0].expr, c);
+      NodePtr node = makeNode("group", inst);
+      if (cond.toBool()) {
+        if (inst.scope) evalScope(*inst.scope, c, node->children);
+      } else if (inst.elseScope) {
+        evalScope(*inst.elseScope, c, node->children);
+      }
+      out.push_back(node);
+      return;
+    }
+    if (n == "for" || n == "intersection_for") {
+      instantiateFor(inst, c, out, n == "intersection_for");
+      return;
+    }
+    if (n == "let" || n == "assign") {
+      if (n == "assign")
+        log_.message(Severity::Deprecated,
+                     "The assign() module will be removed in future releases. Use a regular "
+                     "assignment instead.",
+                     &inst.loc);
+      auto lc = std::make_shared<Context>(c);
+      DynamicMark mark{dynamic_, dynamic_.size()};
+      if (n == "let") {
+        assignSequential(inst.args, lc);
+      } else {
+        for (const ast::Assignment& a : inst.args) {
+          Sym as = sym(a.name);
+          lc->set(as, a.expr ? eval(*a.expr, c) : Value(), isDollar(as));
+        }
+        if (lc->hasDollar) dynamic_.push_back(lc.get());
+      }
+      NodePtr node = makeNode("group", inst);
+      if (inst.scope) evalScope(*inst.scope, lc, node->children);
+      out.push_back(node);
+      return;
+    }
+    if (n == "echo") {
+      doEcho(inst.args, c);
+      NodePtr node = makeNode("group", inst);
+      if (inst.scope) evalScope(*inst.scope, c, node->children);
+      out.push_back(node);
+      return;
+    }
+    if (n == "assert") {
+      doAssert(inst.args, c, inst.loc, "assert");
+      NodePtr node = makeNode("group", inst);
+      if (inst.scope) evalScope(*inst.scope, c, node->children);
+      out.push_back(node);
+      return;
+    }
+    if (n == "children" || n == "child") {
+      instantiateChildrenStatement(inst, c, out);
+      return;
+    }
+    if (BuiltinModule bm = findBuiltinModule(n)) {
+      Arguments args = evalArguments(inst.args, c);
+      // `$` arguments of a builtin are seen by its children (and its own $fn lookups).
+      auto ac = std::make_shared<Context>(c);
+      for (const CallArgument& a : args)
+        if (!a.name.empty() && a.name[0] == '$') ac->set(intern(a.name), a.value, true);
+      DynamicScope ds(*this, ac.get());
+      NodePtr node = bm(*this, inst, args, ac);
+      if (node) {
+        node->isRoot = inst.isRoot;
+        node->isHighlight = inst.isHighlight;
+        node->isBackground = inst.isBackground;
+        node->loc = inst.loc;
+        out.push_back(node);
+      }
+      return;
+    }
+    log_.warning("Ignoring unknown module '" + n + "'", inst.loc);
+  } catch (EvalError& err) {
+    trace(err, n, inst.loc);
+    throw;
+  }
+}
+
+void Evaluator::instantiateUserModule(const ast::ModuleDefinition& def,
+                                      const ConstContextPtr& defCtx,
+                                      const ast::ModuleInstantiation& inst, const ContextPtr& c,
+                                      std::vector<NodePtr>& out) {
+  enterFrame(kModuleUnits, "module", def.name, inst.loc);
+  UnitsGuard units{stackUnits_, kModuleUnits};
+  moduleStack_.push_back(def.name);
+  struct Pop {
+    std::vector<std::string>& s;
+    ~Pop() { s.pop_back(); }
+  } pop{moduleStack_};
+
+  auto mc = std::make_shared<Context>(defCtx);
+  mc->instantiation = &inst;
+  mc->callerContext = c;
+  bindParameters(*mc, def.params, defCtx, inst.args, c, inst.loc);
+  size_t nChildren = inst.scope ? inst.scope->children.size() : 0;
+  mc->set(symChildren, Value(double(nChildren)), true);
+  mc->set(symParentModules, Value(double(moduleStack_.size())), true);
+  DynamicScope ds(*this, mc.get());
+  NodePtr node = makeNode("group", inst);
+  if (def.body) {
+    const ScopeTable& t = table(*def.body);
+    mc->defs = &t;
+    evalHoisted(t, *mc);
+    for (const auto& child : def.body->children) instantiate(*child, mc, node->children);
+  }
+  out.push_back(node);
+}
+
+void Evaluator::instantiateChildrenStatement(const ast::ModuleInstantiation& inst,
+                                             const ContextPtr& c, std::vector<NodePtr>& out) {
+  if (inst.name == "child")
+    log_.message(Severity::Deprecated,
+                 "child() will be removed in future releases. Use children() instead.");
+  const Context* mc = findModuleContext(*c);
+  if (!mc || !mc->instantiation) return;
+  const ast::ModuleInstantiation& caller = *mc->instantiation;
+  ContextPtr callerCtx = std::const_pointer_cast<Context>(mc->callerContext);
+  const ast::Scope* scope = caller.scope.get();
+  size_t count = scope ? scope->children.size() : 0;
+
+  // The children scope's own assignments and definitions, evaluated in the caller's context.
+  ContextPtr cc = callerCtx;
+  if (scope &&
+      (!scope->assignments.empty() || !scope->functions.empty() || !scope->modules.empty())) {
+    const ScopeTable& t = table(*scope);
+    cc = std::make_shared<Context>(callerCtx);
+    cc->defs = &t;
+    cc->hasDollar = t.hasDollarAssignment;
+    evalHoisted(t, *cc);
+  }
+  DynamicScope ds(*this, cc.get() == callerCtx.get() ? nullptr : cc.get());
+  auto one = [&](double index, std::vector<NodePtr>& into) {
+    if (index < 0) {
+      log_.warning("Negative children index (" + formatNumber(index) + ") not allowed");
+      return;
+    }
+    if (index >= double(count)) {
+      log_.warning("Children index (" + formatNumber(index) + ") out of bounds (" +
+                   std::to_string(count) + " children)");
+      return;
+    }
+    instantiate(*scope->children[size_t(index)], cc, into);
+  };
+
+  if (inst.args.empty()) {
+    NodePtr node = makeNode("group", inst);
+    for (size_t i = 0; i < count; ++i) instantiate(*scope->children[i], cc, node->children);
+    out.push_back(node);
+    return;
+  }
+  Value v = inst.args[0].expr ? eval(*inst.args[0].expr, c) : Value();
+  double d;
+  if (v.getDouble(d)) {
+    one(d, out);
+    return;
+  }
+  if (v.isVector() || v.isRange()) {
+    NodePtr node = makeNode("group", inst);
+    iterate(v, inst.loc, [&](const Value& x) {
+      double k;
+      if (x.getDouble(k)) {
+        one(k, node->children);
+      } else {
+        log_.warning("Bad parameter type (" + x.toEchoString() +
+                         ") for children, only accept: empty, number, vector, range",
+                     inst.loc);
+      }
+    });
+    out.push_back(node);
+    return;
+  }
+  log_.warning("Bad parameter type (" + v.toEchoString() +
+                   ") for children, only accept: empty, number, vector, range",
+               inst.loc);
+}
+
+void Evaluator::forLoop(const ast::AssignmentList& args, size_t index, const ContextPtr& c,
+                        const ast::Location& loc,
+                        const std::function<void(const ContextPtr&)>& body) {
+  if (index == args.size()) {
+    body(c);
+    return;
+  }
+  const ast::Assignment& a = args[index];
+  Value seq = a.expr ? eval(*a.expr, c) : Value();
+  Sym s = sym(a.name);
+  bool dollar = isDollar(s);
+  iterate(seq, loc, [&](const Value& v) {
+    auto lc = std::make_shared<Context>(c);
+    lc->add(s, v, dollar);
+    DynamicScope ds(*this, lc.get());
+    forLoop(args, index + 1, lc, loc, body);
+  });
+}
+
+void Evaluator::instantiateFor(const ast::ModuleInstantiation& inst, const ContextPtr& c,
+                               std::vector<NodePtr>& out, bool intersection) {
+  NodePtr node = makeNode(intersection ? "intersection" : "group", inst);
+  if (inst.args.empty()) {
+    out.push_back(node);
+    return;
+  }
+  forLoop(inst.args, 0, c, inst.loc, [&](const ContextPtr& lc) {
+    if (!inst.scope) return;
+    if (intersection) {
+      std::vector<NodePtr> nodes;
+      evalScope(*inst.scope, lc, nodes);
+      if (nodes.size() == 1) {
+        node->children.push_back(nodes[0]);
+      } else {
+        auto g = makeNode("group", inst);
+        g->children = std::move(nodes);
+        node->children.push_back(g);
+      }
+    } else {
+      evalScope(*inst.scope, lc, node->children);
+    }
+  });
+  out.push_back(node);
+}
+
+}  // namespace scad

@@ -1,0 +1,195 @@
+// The tree-walking evaluator: expressions to Values, module instantiations to Nodes.
+//
+// Why it looks the way it does:
+//  - Names are interned once per AST string (keyed by the string's address, the AST being
+//    immutable) so scopes are flat vectors of (int, Value) and a lookup never hashes a string.
+//  - Function bodies run in a loop that follows ternaries, let, assert and echo in tail
+//    position and turns a self-call there into a rebinding, as OpenSCAD 2021.01 does (and with
+//    its limit of 1,000,000 tail calls).
+//  - Recursion depth is measured explicitly (a budget of "stack units" calibrated against
+//    openscad's own limits), and run() evaluates on a thread with a large stack, so deep
+//    recursion ends in OpenSCAD's "Recursion detected" error, never in a native overflow.
+//  - Errors that stop evaluation (failed assert, recursion) are a C++ exception (EvalError)
+//    that every call site on the way out catches to print its TRACE line.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "context.h"
+#include "grammar/grammar.h"
+#include "interpreter/interpreter.h"
+#include "log.h"
+#include "value.h"
+
+#if __has_include("builtin_functions.h")
+#include "builtin_functions.h"
+#else
+// Until the values engineer's builtin_functions.h lands: its announced contract.
+namespace scad {
+struct CallArgument {
+  std::string name;
+  Value value;
+};
+using Arguments = std::vector<CallArgument>;
+using BuiltinFunction = Value (*)(const Arguments&, Log&, const ast::Location&);
+BuiltinFunction findBuiltinFunction(const std::string& name);
+}  // namespace scad
+#define SCAD_NO_BUILTIN_FUNCTIONS 1
+#endif
+
+namespace scad {
+
+/// Thrown to stop evaluation after the ERROR line was printed. Each enclosing call site
+/// prints one "TRACE: called by ..." line while traceDepth lasts (openscad prints 12).
+struct EvalError {
+  int traceDepth = 12;
+};
+
+class Evaluator;
+
+/// A builtin module: turns its evaluated arguments (and its children, which it instantiates
+/// through the evaluator) into a node.
+using BuiltinModule = NodePtr (*)(Evaluator& ev, const ast::ModuleInstantiation& inst,
+                                  const Arguments& args, const ContextPtr& ctx);
+/// The builtin module with this name, or null (builtin_modules.cpp).
+BuiltinModule findBuiltinModule(const std::string& name);
+
+class Evaluator {
+ public:
+  Evaluator(Log& log, std::string mainFile);
+
+  Log& log() { return log_; }
+
+  // ---- names
+  Sym intern(const std::string& name);
+  /// Interned symbol of a string stored in the AST (cached by address).
+  Sym sym(const std::string& astString) {
+    auto it = symCache_.find(&astString);
+    if (it != symCache_.end()) return it->second;
+    Sym s = intern(astString);
+    symCache_.emplace(&astString, s);
+    return s;
+  }
+  const std::string& name(Sym s) const { return names_[s]; }
+  bool isDollar(Sym s) const { return names_[s][0] == '$'; }
+  const ScopeTable& table(const ast::Scope& scope);
+
+  // ---- contexts
+  /// The builtin root context ($fn, $fa, ..., PI).
+  ContextPtr makeRootContext();
+  /// A file's context: its scope's definitions, its used libraries, its hoisted assignments
+  /// evaluated (assignments given explicitly, e.g. with -D merged in).
+  ContextPtr makeFileContext(const ast::Scope& scope, const ConstContextPtr& parent,
+                             const std::vector<ScopeTable::Hoisted>* assignmentsOverride,
+                             std::vector<ConstContextPtr> used);
+  /// Looks up a variable: `$` names through the dynamic stack, others lexically.
+  /// Warns "Ignoring unknown variable" when absent (unless silent) and returns undef.
+  Value lookupVariable(Sym s, const Context& c, const ast::Location& loc, bool silent = false);
+
+  // ---- expressions
+  Value eval(const ast::Expr& e, const ContextPtr& c);
+
+  // ---- instantiation
+  /// Instantiates one statement in `c`, appending its node (if any) to `out`.
+  void instantiate(const ast::ModuleInstantiation& inst, const ContextPtr& c,
+                   std::vector<NodePtr>& out);
+  /// Evaluates a scope (its assignments, then its instantiations) in a new context under
+  /// `parent` and appends the resulting nodes to `out`.
+  void evalScope(const ast::Scope& scope, const ContextPtr& parent, std::vector<NodePtr>& out);
+  /// Instantiates the children of a builtin module instantiation, in `ctx`.
+  std::vector<NodePtr> instantiateChildren(const ast::ModuleInstantiation& inst,
+                                           const ContextPtr& ctx);
+  /// Evaluates call arguments in `c` (names kept, empty for positional).
+  Arguments evalArguments(const ast::AssignmentList& args, const ContextPtr& c);
+  /// Looks up a `$` variable (fn/fa/fs for builtin modules), silently.
+  Value dynamicValue(const char* name);
+
+  /// Module instantiation names currently active, innermost last (parent_module, ...).
+  const std::vector<std::string>& moduleStack() const { return moduleStack_; }
+
+  /// Pushes a context that binds `$` variables onto the dynamic stack while alive.
+  class DynamicScope {
+   public:
+    DynamicScope(Evaluator& ev, const Context* c) : ev_(ev), pushed_(c && c->hasDollar) {
+      if (pushed_) ev_.dynamic_.push_back(c);
+    }
+    ~DynamicScope() {
+      if (pushed_) ev_.dynamic_.pop_back();
+    }
+    DynamicScope(const DynamicScope&) = delete;
+    DynamicScope& operator=(const DynamicScope&) = delete;
+
+   private:
+    Evaluator& ev_;
+    bool pushed_;
+  };
+
+  /// Emits an ERROR (with location) and throws EvalError.
+  [[noreturn]] void fail(const std::string& text, const ast::Location& loc);
+  /// Prints a TRACE line for an EvalError passing through a call site.
+  void trace(EvalError& e, const std::string& calleeName, const ast::Location& loc);
+
+ private:
+  friend class DynamicScope;
+  struct CallArgs;
+
+  void instantiateUserModule(const ast::ModuleDefinition& def, const ConstContextPtr& defCtx,
+                             const ast::ModuleInstantiation& inst, const ContextPtr& c,
+                             std::vector<NodePtr>& out);
+  void instantiateChildrenStatement(const ast::ModuleInstantiation& inst, const ContextPtr& c,
+                                    std::vector<NodePtr>& out);
+  void instantiateFor(const ast::ModuleInstantiation& inst, const ContextPtr& c,
+                      std::vector<NodePtr>& out, bool intersection);
+  void forLoop(const ast::AssignmentList& args, size_t index, const ContextPtr& c,
+               const ast::Location& loc, const std::function<void(const ContextPtr&)>& body);
+  void evalHoisted(const ScopeTable& t, Context& c);
+  /// Sequential assignments of let / let statements into `c` (duplicates warned, ignored).
+  void assignSequential(const ast::AssignmentList& args, const ContextPtr& c);
+
+  const ast::FunctionDefinition* findFunction(Sym s, const Context& c, ConstContextPtr& where);
+  const ast::ModuleDefinition* findModule(Sym s, const Context& c, ConstContextPtr& where);
+  const Context* findModuleContext(const Context& c);
+
+  Value evalCall(const ast::Expr& e, const ContextPtr& c);
+  Value callFunction(const std::string& fname, const ast::AssignmentList& params,
+                     const ast::Expr* body, const ConstContextPtr& defCtx,
+                     const ast::Expr& callExpr, const ContextPtr& caller);
+  void bindParameters(Context& fc, const ast::AssignmentList& params, const ConstContextPtr& defCtx,
+                      const ast::AssignmentList& callArgs, const ContextPtr& caller,
+                      const ast::Location& callLoc);
+  Value evalVector(const ast::Expr& e, const ContextPtr& c);
+  void evalListElement(const ast::Expr& e, const ContextPtr& c, ValueList& out);
+  void doEcho(const ast::AssignmentList& args, const ContextPtr& c);
+  void doAssert(const ast::AssignmentList& args, const ContextPtr& c, const ast::Location& loc,
+                const char* traceName);
+  Value callParentModule(const Arguments& args, const ast::Location& loc);
+
+  /// Iterates a for-loop value (range, vector, string, other), calling f for each element.
+  /// Returns false after the "too many elements" warning.
+  template <typename F>
+  bool iterate(const Value& v, const ast::Location& loc, F&& f);
+
+  void enterFrame(int units, const std::string& kind, const std::string& fname,
+                  const ast::Location& loc);
+
+  Log& log_;
+  std::string mainFile_;
+  std::vector<std::string> names_;
+  std::unordered_map<std::string, Sym> internTable_;
+  std::unordered_map<const std::string*, Sym> symCache_;
+  std::unordered_map<const ast::Scope*, std::unique_ptr<ScopeTable>> tables_;
+  std::unordered_map<const ast::Expr*, Value> literals_;
+  std::vector<const Context*> dynamic_;
+  std::vector<std::string> moduleStack_;
+  long stackUnits_ = 0;
+  int exprDepth_ = 0;
+
+ public:
+  // Frequently used symbols.
+  Sym symFn, symFa, symFs, symChildren, symParentModules;
+};
+
+}  // namespace scad
