@@ -1,0 +1,26 @@
+// printExpr through echo of function literals (see value_oracle_test.cpp).
+echo(function(x, y = 2) f(x) % 3 == 1 && x >= 2 || x != 3);
+echo(function() [0:3], function() [0:2:10], function() [1, 2, [3, "a"]], function() []);
+echo(function() [for (i = [0:3]) if (i > 1) i], function() [for (i = [0:3], j = [1, 2]) i * j]);
+echo(function() [for (i = [0:3]) if (i > 1) i else -i]);
+echo(function() [for (i = 0; i < 3; i = i + 1) i]);
+echo(function() [for (i = 0, j = 1; i < 3; i = i + 1, j = j * 2) [i, j]]);
+echo(function() [each [1, 2], 3], function() [let (a = 1, b = 2) a + b]);
+echo(function() [for (i = [1:2]) let (a = i) each [a]], function() let (a = 1, b = a) a + b);
+echo(function() assert(true, "msg") 5, function() assert(false) 5, function() echo("hi", x = 3) 5);
+echo(function() echo() 5, function() assert(true), function() echo(1));
+echo(function() "a\"b\n\t\\c\r", function() 1.5e10, function() 1/3, function() 123456789);
+echo(function() -x, function() !x, function() +x, function() -(-x), function() -(1 + 2));
+echo(function() x ? 1 : 2, function() a ? b ? 1 : 2 : c ? 3 : 4, function() v[1], function() v[1][2]);
+echo(function() v.x, function() f(1, b = 2)(3), function() function(y) function(z) y + z);
+echo(function(a = [1, 2], b = undef, c = true, d = "s") a, function() (1 + 2) * 3);
+echo(function() 1 + 2 * 3, function() 2 ^ 3 ^ 2, function() -2 ^ 2, function() x - -1);
+echo(function() undef, function() true, function() $fn, function() [1:2][0], function() ((x + 1)));
+echo(function() [(1), (2)], function() [if (true) 1], function() [for (i = [1, 2]) for (j = [3]) [i, j]]);
+echo(function() [each [for (i = [1]) i]], function() let () 1, function() 1e-7, function() -0);
+echo(function() [x, y] * 2, function() !(!x), function() a < b == c > d, function() "é€");
+echo(function() v[1](3), function() (function(x) x)(3), function() v.x(1), function() f());
+echo(function() [let (a = 1) each [a]], function() [let (a = 1) for (i = [1]) i], function() [let (a = 1) a]);
+echo(function() [for (i = [1]) let (a = i) a], function() [if (x) each [1] else each [2]]);
+echo(function() [for (i = [1]) if (i) for (j = [2]) j], function() [for (i = [1]) each i]);
+echo(function() [-1, !x], function() [1:2:3][x], function() [x][0].y, function() 1e-5);
