@@ -30,3 +30,30 @@ inline std::string scratchDir() {
 inline void writeText(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
+
+#include <sstream>
+#include <vector>
+
+#include "deform/deform.h"
+
+/// Test-only reading of a homework handles file's positions (block 1) and bone edges (block 3);
+/// the library's parser (readHandles) belongs to the weights code.
+inline deform::HandleGeometry readHandlePositions(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<double> x;
+  double d;
+  while (in >> d) x.push_back(d);
+  deform::HandleGeometry H;
+  size_t p = 0;
+  int rows = int(x.at(p++)), cols = int(x.at(p++));
+  H.P.resize(rows, cols);
+  for (int i = 0; i < rows; ++i)
+    for (int c = 0; c < cols; ++c) H.P(i, c) = x.at(p++);
+  int np = int(x.at(p++));
+  p += np;
+  int br = int(x.at(p++)), bc = int(x.at(p++));
+  H.B.resize(br, bc);
+  for (int i = 0; i < br; ++i)
+    for (int c = 0; c < bc; ++c) H.B(i, c) = int(x.at(p++));
+  return H;
+}
