@@ -1,6 +1,6 @@
 // linear_extrude as OpenSCAD 2021.01: slices between z=0 and z=height (or centered), slice k
 // rotated by -twist*k/slices degrees and then scaled by 1 + (scale-1)*k/slices; the caps are
-// the triangulated shape, the side quads are split in two along openscad's diagonal.
+// the triangulated shape, each side quad is split along its shorter diagonal.
 //
 // The slice count without `slices` was measured against openscad 2021.01 (vertex counts of
 // twisted / scaled extrusions): a helix length for twist, a planar spiral combined with the
@@ -65,10 +65,15 @@ int conicalSlices(double r, double h, double twist, double scale, double fn, dou
 }
 
 Vec3 placed(const Vec2& v, double rotDeg, const Vec2& scale, double z) {
-  // Rotation by -rot (radians, as openscad's Eigen rotation), then the scale.
-  const double a = -rotDeg * kPi / 180;
-  const double c = std::cos(a), s = std::sin(a);
+  // Rotation by -rot (degree trig: exact at multiples of 30 and 45, as openscad's output
+  // shows), then the scale.
+  const double c = cosDeg(-rotDeg), s = sinDeg(-rotDeg);
   return {scale[0] * (c * v[0] - s * v[1]), scale[1] * (s * v[0] + c * v[1]), z};
+}
+
+double dist2(const Vec3& a, const Vec3& b) {
+  return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+         (a[2] - b[2]) * (a[2] - b[2]);
 }
 
 bool sameVec(const Vec3& a, const Vec3& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
@@ -163,12 +168,17 @@ PolyMesh linearExtrude(const Polygon2& poly, const LinearExtrudeParams& p) {
         const Vec2 &prev = o[i], &curr = o[(i + 1) % o.size()];
         const Vec3 bp = placed(prev, r1, s1, h1), bc = placed(curr, r1, s1, h1);
         const Vec3 tp = placed(prev, r2, s2, h2), tc = placed(curr, r2, s2, h2);
-        if (splitFirst != !positive[oi]) {
-          addTriangle(&mesh, bp, bc, tc);
-          addTriangle(&mesh, bp, tc, tp);
-        } else {
+        // openscad 2021.01's side triangles (read off its STL output) use the shorter
+        // diagonal of each quad; on a tie, the twist direction decides.
+        const double d1 = dist2(bp, tc), d2 = dist2(bc, tp);
+        const bool tie = std::fabs(d1 - d2) <= 1e-12 * (d1 + d2);
+        const bool useBcTp = tie ? splitFirst != !positive[oi] : d2 < d1;
+        if (useBcTp) {
           addTriangle(&mesh, bp, bc, tp);
           addTriangle(&mesh, bc, tc, tp);
+        } else {
+          addTriangle(&mesh, bp, bc, tc);
+          addTriangle(&mesh, bp, tc, tp);
         }
       }
     }
