@@ -36,11 +36,14 @@ lang_normalize() {
 }
 
 # lang_run PROGRAM KIND FILE OUTDIR: run PROGRAM (openscad or scadform, KIND says which
+# (OPENSCADPATH is set to this folder's libpath/ for both programs)
 # argument order) on FILE (a name relative to the current directory, which must be tests/lang
 # or a copy of it) with FILE's args; leaves OUTDIR/out.echo (normalized; empty when the program
 # wrote none) and OUTDIR/rc (the exit code; 124 on timeout).
 lang_run() {
   local prog=$1 kind=$2 file=$3 out=$4 rc=0
+  # include/use search the including file's folder, then OPENSCADPATH: the corpus's own.
+  export OPENSCADPATH="$(pwd -P)/libpath"
   lang_args "$file"
   rm -f "$out/raw.echo"
   if [ "$kind" = openscad ]; then

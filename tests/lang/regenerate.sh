@@ -2,7 +2,7 @@
 # Regenerates X.expected.echo and X.expected.rc for every corpus file X.scad in this folder
 # (or only for the files named on the command line) by running openscad 2021.01:
 #
-#   cd tests/lang && openscad -o TMP/X.echo X.scad ARGS...
+#   cd tests/lang && OPENSCADPATH=$PWD/libpath openscad -o TMP/X.echo X.scad ARGS...
 #
 # ARGS come from the file's first line "// args: ..." (see common.sh), the output is normalized
 # by lang_normalize (absolute paths removed, trailing whitespace-only lines dropped), and the
