@@ -88,6 +88,14 @@ bool surfaceFromFile(const std::string& path, bool center, bool invert, PolyMesh
                           {verts[t[2]][0], verts[t[2]][1], bottom},
                           {verts[t[1]][0], verts[t[1]][1], bottom}});
   }
+  // Walls where the surface meets the bottom collapse; drop those faces as openscad does.
+  auto degenerate = [](const std::vector<Vec3>& f) {
+    for (size_t i = 0; i < f.size(); ++i)
+      if (f[i] == f[(i + 1) % f.size()]) return true;
+    return false;
+  };
+  out->faces.erase(std::remove_if(out->faces.begin(), out->faces.end(), degenerate),
+                   out->faces.end());
   orientOutward(out);
   return true;
 }

@@ -32,13 +32,21 @@ inline bool haveOpenscad() {
   return have;
 }
 
+/// A scratch folder for this test process, removed at exit.
 inline std::string tempDir() {
-  static std::string dir = [] {
-    char tmpl[] = "/tmp/csg2d_test_XXXXXX";
-    const char* d = mkdtemp(tmpl);
-    return std::string(d ? d : "/tmp");
-  }();
-  return dir;
+  struct Dir {
+    std::string path;
+    Dir() {
+      char tmpl[] = "/tmp/csg2d_test_XXXXXX";
+      const char* d = mkdtemp(tmpl);
+      path = d ? d : "";
+    }
+    ~Dir() {
+      if (!path.empty()) std::system(("rm -rf '" + path + "'").c_str());
+    }
+  };
+  static Dir dir;
+  return dir.path;
 }
 
 inline std::string key6(double v) {
