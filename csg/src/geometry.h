@@ -173,9 +173,9 @@ bool matrixOf(const scad::Node& node, Mat4* m);
 //   linear_extrude rotate_extrude
 // and calls the boolean/hull/minkowski/transform hooks below when every non-empty child is 2D.
 
-/// True when `name` is one of the node names above that the 2D half evaluates (3D half).
+/// True when `name` is one of the node names above that the 2D half evaluates.
 bool is2DNodeName(const std::string& name);
-/// The 2D half implements the next four functions (stubs/twod_stub.cpp stands in until a
+/// The 2D half implements the functions from here on (stubs/twod_stub.cpp stands in until a
 /// csg/src/*.cpp defines `Geometry evaluate2D(` at the start of a line; see csg/CMakeLists.txt).
 /// Evaluates one of those nodes (children via evaluateChildren). May return 2D or 3D
 /// geometry (extrusions and surface return Mesh3D).
@@ -185,7 +185,7 @@ Geometry boolean2D(Evaluator& ev, BoolOp op, const std::vector<Geometry>& childr
 Geometry hull2D(Evaluator& ev, const std::vector<Geometry>& children);
 Geometry minkowski2D(Evaluator& ev, const std::vector<Geometry>& children);
 /// Applies the 2D part of a 4x4 matrix (x,y) to a 2D shape; reverses outlines when the
-/// determinant is negative (3D half, evaluate.cpp).
+/// determinant is negative.
 Geometry transform2D(const Geometry& g, const Mat4& m);
 
 }  // namespace csg

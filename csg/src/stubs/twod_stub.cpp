@@ -5,6 +5,13 @@
 
 namespace csg {
 
+bool is2DNodeName(const std::string& name) {
+  return name == "square" || name == "circle" || name == "polygon" || name == "text" ||
+         name == "surface" || name == "offset" || name == "projection" ||
+         name == "linear_extrude" || name == "rotate_extrude";
+}
+Geometry transform2D(const Geometry& g, const Mat4&) { return g; }
+
 Geometry evaluate2D(Evaluator& ev, const scad::Node& node) {
   warner(ev)("WARNING: 2D module " + node.name + "() is not supported in this build");
   return Geometry::empty();
