@@ -11,3 +11,17 @@ target_link_libraries(deform_mesh_tests PRIVATE scad_deform GTest::gtest_main)
 target_compile_definitions(deform_mesh_tests PRIVATE
   SCADFORM_SHARED_DIR="${SCADFORM_SHARED_DIR}")
 gtest_discover_tests(deform_mesh_tests DISCOVERY_TIMEOUT 60)
+
+# --- weights engineer: operators, weights, BBW, LBS, file formats (test_op_*, test_weights*,
+# test_bbw*, test_lbs*, test_formats*), and the weights/deform CLI script.
+file(GLOB deform_weights_tests CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_op_*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_weights*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_bbw*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_lbs*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_formats*.cpp)
+add_executable(deform_weights_tests ${deform_weights_tests})
+target_link_libraries(deform_weights_tests PRIVATE scad_deform GTest::gtest_main)
+target_compile_definitions(deform_weights_tests PRIVATE
+  SCADFORM_SHARED_DIR="${SCADFORM_SHARED_DIR}")
+gtest_discover_tests(deform_weights_tests DISCOVERY_TIMEOUT 60)
