@@ -39,6 +39,7 @@ bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error)
   auto start = std::chrono::steady_clock::now();
   out = LoadedInput();
   const bool pair = !in.verticesPath.empty() || !in.tetsPath.empty();
+  out.unreadable = true;  // until the input has been read
   if (pair && (in.verticesPath.empty() || in.tetsPath.empty())) {
     error = "--vertices and --tets must be given together";
     return false;
@@ -47,7 +48,7 @@ bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error)
     error = "give either an input file or --vertices/--tets, not both";
     return false;
   }
-  if (!pair && in.path.empty()) {
+  if (!pair && in.path.empty() && !in.surface) {
     error = "no input file";
     return false;
   }
@@ -55,11 +56,14 @@ bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error)
     error = "--voxel-split must be 5 or 6";
     return false;
   }
-  const std::string ext = pair ? "" : io::extension(in.path);
+  const std::string ext = in.surface ? ".stl" : pair ? "" : io::extension(in.path);
+  const std::string name = in.path.empty() ? std::string("surface") : in.path;
   bool ok = false;
   if (pair) {
     ok = readTetMeshText(in.verticesPath, in.tetsPath, out.mesh, error);
-    if (ok) snapInto(in, out);
+    if (!ok) return false;
+    out.unreadable = false;
+    snapInto(in, out);
   } else if (ext == ".scad") {
     error = in.path +
             ": .scad input for the deform commands is not supported yet (render it to "
@@ -68,17 +72,21 @@ bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error)
     return false;
   } else if (ext == ".stl" || ext == ".off" || ext == ".obj") {
     TriSurface S;
-    if (!readSurface(in.path, S, error)) return false;
+    if (in.surface)
+      S = *in.surface;
+    else if (!readSurface(in.path, S, error))
+      return false;
+    out.unreadable = false;
     if (in.voxelDx > 0) {
       TriSurface C = cleanSurface(S);
       if (!checkClosedManifold(C, error) || !checkNoSelfIntersection(C, error)) {
-        error = in.path + ": " + error;
+        error = name + ": " + error;
         return false;
       }
       VoxelGrid G;
       if (!voxelizeSurface(C, in.voxelDx, G, error) ||
           !voxelsToTets(G, in.voxelSplit, out.mesh, error)) {
-        error = in.path + ": " + error;
+        error = name + ": " + error;
         return false;
       }
       out.notes.push_back("voxelized at dx " + std::to_string(in.voxelDx) + ": " +
@@ -89,16 +97,20 @@ bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error)
       std::vector<std::string> notes;
       ok = tetrahedralizeSurface(S, in.handles, in.tetgen, out.mesh, out.handles,
                                  out.surfaceVertexCount, notes, error);
-      if (!ok) error = in.path + ": " + error;
+      if (!ok) error = name + ": " + error;
       out.notes.insert(out.notes.end(), notes.begin(), notes.end());
       out.handlesInserted = ok;
     }
   } else if (ext == ".mesh" || ext == ".node" || ext == ".ele" || ext == ".vtk") {
     ok = readTetMesh(in.path, out.mesh, error);
-    if (ok) snapInto(in, out);
+    if (!ok) return false;
+    out.unreadable = false;
+    snapInto(in, out);
   } else if (ext == ".txt" || endsWith(in.path, "voxel_info")) {
     VoxelGrid G;
-    ok = readVoxelGrid(in.path, G, error) && voxelsToTets(G, in.voxelSplit, out.mesh, error);
+    if (!readVoxelGrid(in.path, G, error)) return false;
+    out.unreadable = false;
+    ok = voxelsToTets(G, in.voxelSplit, out.mesh, error);
     if (ok) snapInto(in, out);
   } else {
     error = in.path + ": unknown input format '" + ext +

@@ -203,7 +203,10 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
     return false;
   }
   if (!checkClosedManifold(S, error)) return false;
+  const TriSurface original = S;  // handles are judged inside/outside against this one
+  bool simplified = false;
   if (opt.maxFaces > 0 && S.F.rows() > opt.maxFaces) {
+    simplified = true;
     TriSurface simple;
     if (!simplifySurface(S, opt.maxFaces, simple, error)) return false;
     notes.push_back("simplified the surface from " + std::to_string(S.F.rows()) + " to " +
@@ -224,8 +227,15 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
 
   const int n = int(S.V.rows());
   const double diag = (S.V.colwise().maxCoeff() - S.V.colwise().minCoeff()).norm();
-  const double same = 1e-12 * diag;      // this close to a vertex: that vertex
-  const double onSurface = 1e-7 * diag;  // this close to the surface: inserted into it
+  const double same = 1e-12 * diag;  // this close to a vertex: that vertex
+  // This close to the surface: inserted into it (handles picked on a surface and saved with a
+  // few digits are a little off it).
+  const double onSurface = 1e-5 * diag;
+  double meanEdge = 0;
+  for (int f = 0; f < S.F.rows(); ++f)
+    for (int c = 0; c < 3; ++c)
+      meanEdge += (S.V.row(S.F(f, c)) - S.V.row(S.F(f, (c + 1) % 3))).norm();
+  meanEdge /= 3.0 * S.F.rows();
 
   // Candidate points: handle positions, then bone samples; `owner` names them in messages.
   for (int i = 0; i < H.P.rows(); ++i)
@@ -239,14 +249,7 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
     cand.push_back(H.P.row(i).transpose());
     owner.push_back("handle " + std::to_string(i) + " at " + pointText(cand.back()));
   }
-  double spacing = opt.boneSpacing;
-  if (!(spacing > 0)) {
-    double total = 0;
-    for (int f = 0; f < S.F.rows(); ++f)
-      for (int c = 0; c < 3; ++c)
-        total += (S.V.row(S.F(f, c)) - S.V.row(S.F(f, (c + 1) % 3))).norm();
-    spacing = total / (3.0 * S.F.rows());
-  }
+  const double spacing = opt.boneSpacing > 0 ? opt.boneSpacing : meanEdge;
   std::vector<std::vector<int>> boneCand(H.B.rows());
   for (int b = 0; b < H.B.rows(); ++b) {
     int a = H.B(b, 0), c = H.B(b, 1);
@@ -279,18 +282,25 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
     Eigen::MatrixXd P(cand.size(), 3);
     for (size_t i = 0; i < cand.size(); ++i) P.row(i) = cand[i].transpose();
     std::vector<int> side = classifyPoints(S, P);
+    std::vector<int> sideOriginal = simplified ? classifyPoints(original, P) : side;
     for (size_t i = 0; i < cand.size(); ++i) {
       for (int v = 0; v < n && candVertex[i] < 0; ++v)
         if ((surfV[v] - cand[i]).norm() <= same) candVertex[i] = v;
       if (candVertex[i] >= 0) continue;
       double d = surfaceDistance(S, cand[i]);
-      if (d <= onSurface)
-        kind[i] = 0;
-      else if (side[i] < 0) {
-        error = owner[i] + " lies outside the solid (distance " + std::to_string(d) +
+      if (side[i] > 0 && d > onSurface) continue;  // interior point
+      double dOriginal = simplified ? surfaceDistance(original, cand[i]) : d;
+      if (sideOriginal[i] < 0 && dOriginal > onSurface) {
+        error = owner[i] + " lies outside the solid (distance " + std::to_string(dOriginal) +
                 " from the surface)";
         return false;
       }
+      if (d > onSurface && d > 0.5 * meanEdge) {
+        error = owner[i] + " is " + std::to_string(d) +
+                " outside the simplified surface: raise --max-faces";
+        return false;
+      }
+      kind[i] = 0;  // on (or, after simplification, just outside) the surface
     }
   }
   for (size_t i = 0; i < cand.size(); ++i) {

@@ -142,6 +142,9 @@ struct InputSpec {
   int voxelSplit = 6;        ///< --voxel-split 5|6
   double voxelDx = 0;        ///< --voxel D: voxelize a surface first (0: TetGen route)
   HandleGeometry handles;    ///< handles to insert (TetGen) or snap (other routes)
+  /// A surface already in memory (e.g. a .scad rendered by the CLI through csg/), used instead
+  /// of reading `path`; `path` then only names it in messages.
+  const TriSurface* surface = nullptr;
 };
 
 /// The loaded mesh and where the handles are.
@@ -152,6 +155,9 @@ struct LoadedInput {
   int surfaceVertexCount = 0;    ///< TetGen route: rows of the input surface
   std::vector<std::string> notes;  ///< for stderr (simplified, snapped handles, ...)
   double seconds = 0;              ///< time spent loading and meshing
+  /// On failure: true when the input could not be read or the command line was inconsistent
+  /// (exit code 2), false when it was read but could not be meshed (exit code 1).
+  bool unreadable = false;
 };
 
 /// The one input loader of the deform subcommands (tetra, weights, deform, view).

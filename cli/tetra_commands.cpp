@@ -1,0 +1,198 @@
+// `scadform tetra` and `scadform voxelize`: thin wrappers over deform's input loader, TetGen
+// meshing, voxel grids and mesh writers. Argument parsing only; the work is in deform/.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "commands.h"
+#include "deform/deform.h"
+
+namespace scadform {
+namespace {
+
+const char* kTetraUsage =
+    "usage: scadform tetra IN -o OUT.{mesh,vtk,node,ele,stl,off,obj} [--switches S]\n"
+    "                      [--handles H.txt] [--voxel-split 5|6] [--voxel D] [--max-faces N]\n"
+    "       scadform tetra --vertices V.txt --tets T.txt -o OUT ...\n"
+    "  IN: .stl/.off/.obj (TetGen, default switches pq1.414Y), .mesh, .node/.ele, .vtk,\n"
+    "      a homework voxel_info.txt\n";
+const char* kVoxelizeUsage =
+    "usage: scadform voxelize IN.{stl,off,obj} --dx D -o OUT_voxel_info.txt\n";
+
+int usage(const char* text, const std::string& problem) {
+  std::cerr << "scadform: " << problem << "\n" << text;
+  return 2;
+}
+
+bool parseNumber(const std::string& s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end == s.c_str() + s.size() && std::isfinite(v);
+}
+
+bool parseInteger(const std::string& s, long& v) {
+  char* end = nullptr;
+  v = std::strtol(s.c_str(), &end, 10);
+  return !s.empty() && end == s.c_str() + s.size();
+}
+
+// Handle positions to insert: the positions used by point handles and bones (cage-only
+// positions are not inserted), with bones re-indexed into that list.
+bool loadHandles(const std::string& path, deform::HandleGeometry& G, int& count,
+                 std::string& error) {
+  deform::Handles H;
+  if (!deform::readHandles(path, H, error)) return false;
+  std::vector<int> map(H.C.rows(), -1);
+  std::vector<int> rows;
+  auto use = [&](int c) {
+    if (map[c] < 0) {
+      map[c] = int(rows.size());
+      rows.push_back(c);
+    }
+    return map[c];
+  };
+  for (int i = 0; i < H.P.size(); ++i) use(H.P(i));
+  G.B.resize(H.BE.rows(), 2);
+  for (int b = 0; b < H.BE.rows(); ++b) {
+    G.B(b, 0) = use(H.BE(b, 0));
+    G.B(b, 1) = use(H.BE(b, 1));
+  }
+  G.P.resize(rows.size(), 3);
+  for (size_t r = 0; r < rows.size(); ++r) G.P.row(r) = H.C.row(rows[r]);
+  count = H.count();
+  return true;
+}
+
+int tetraCommand(int argc, char** argv) {
+  deform::InputSpec in;
+  std::string out, handlesPath;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto value = [&](std::string& v) {
+      if (i + 1 >= argc) return false;
+      v = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "-o" || a == "--output") {
+      if (!value(out)) return usage(kTetraUsage, "-o needs a file name");
+    } else if (a == "--switches") {
+      if (!value(in.tetgen.switches)) return usage(kTetraUsage, "--switches needs a value");
+    } else if (a == "--handles") {
+      if (!value(handlesPath)) return usage(kTetraUsage, "--handles needs a file name");
+    } else if (a == "--vertices") {
+      if (!value(in.verticesPath)) return usage(kTetraUsage, "--vertices needs a file name");
+    } else if (a == "--tets") {
+      if (!value(in.tetsPath)) return usage(kTetraUsage, "--tets needs a file name");
+    } else if (a == "--voxel-split") {
+      long n;
+      if (!value(v) || !parseInteger(v, n) || (n != 5 && n != 6))
+        return usage(kTetraUsage, "--voxel-split must be 5 or 6");
+      in.voxelSplit = int(n);
+    } else if (a == "--max-faces") {
+      long n;
+      if (!value(v) || !parseInteger(v, n) || n < 0 || n > 100000000)
+        return usage(kTetraUsage, "--max-faces needs a non-negative integer (0: never simplify)");
+      in.tetgen.maxFaces = int(n);
+    } else if (a == "--voxel") {
+      if (!value(v) || !parseNumber(v, in.voxelDx) || !(in.voxelDx > 0))
+        return usage(kTetraUsage, "--voxel needs a positive voxel size");
+    } else if (a == "-h" || a == "--help") {
+      std::cout << kTetraUsage;
+      return 0;
+    } else if (!a.empty() && a[0] == '-' && a != "-") {
+      return usage(kTetraUsage, "unknown option '" + a + "'");
+    } else if (in.path.empty()) {
+      in.path = a;
+    } else {
+      return usage(kTetraUsage, "more than one input file ('" + in.path + "', '" + a + "')");
+    }
+  }
+  if (out.empty()) return usage(kTetraUsage, "no output file (-o OUT)");
+  if (in.path.empty() && in.verticesPath.empty() && in.tetsPath.empty())
+    return usage(kTetraUsage, "no input file");
+  std::string error;
+  int handleCount = 0;
+  if (!handlesPath.empty() && !loadHandles(handlesPath, in.handles, handleCount, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return 2;
+  }
+  deform::LoadedInput loaded;
+  if (!deform::loadTetMeshInput(in, loaded, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return loaded.unreadable ? 2 : 1;
+  }
+  for (const std::string& n : loaded.notes) std::cerr << "scadform: " << n << "\n";
+  if (!deform::writeTetMesh(out, loaded.mesh, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return 1;
+  }
+  std::ostream& summary = out == "-" ? std::cerr : std::cout;
+  char secs[32];
+  std::snprintf(secs, sizeof secs, "%.3f", loaded.seconds);
+  summary << "tetra: " << loaded.mesh.V.rows() << " vertices, " << loaded.mesh.T.rows() << " tets, "
+          << handleCount << " handles, " << secs << " s\n";
+  return 0;
+}
+
+int voxelizeCommand(int argc, char** argv) {
+  std::string in, out;
+  double dx = 0;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "-o" || a == "--output") {
+      if (i + 1 >= argc) return usage(kVoxelizeUsage, "-o needs a file name");
+      out = argv[++i];
+    } else if (a == "--dx") {
+      if (i + 1 >= argc || !parseNumber(argv[i + 1], dx) || !(dx > 0))
+        return usage(kVoxelizeUsage, "--dx needs a positive voxel size");
+      ++i;
+    } else if (a == "-h" || a == "--help") {
+      std::cout << kVoxelizeUsage;
+      return 0;
+    } else if (!a.empty() && a[0] == '-' && a != "-") {
+      return usage(kVoxelizeUsage, "unknown option '" + a + "'");
+    } else if (in.empty()) {
+      in = a;
+    } else {
+      return usage(kVoxelizeUsage, "more than one input file");
+    }
+  }
+  if (in.empty()) return usage(kVoxelizeUsage, "no input file");
+  if (out.empty()) return usage(kVoxelizeUsage, "no output file (-o OUT_voxel_info.txt)");
+  if (!(dx > 0)) return usage(kVoxelizeUsage, "missing --dx D");
+  auto t0 = std::chrono::steady_clock::now();
+  deform::TriSurface S;
+  std::string error;
+  if (!deform::readSurface(in, S, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return 2;
+  }
+  deform::TriSurface C = deform::cleanSurface(S);
+  deform::VoxelGrid G;
+  if (!deform::checkClosedManifold(C, error) || !deform::checkNoSelfIntersection(C, error) ||
+      !deform::voxelizeSurface(C, dx, G, error)) {
+    std::cerr << "scadform: " << in << ": " << error << "\n";
+    return 1;
+  }
+  if (!deform::writeVoxelGrid(out, G, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return 1;
+  }
+  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  char secs[32];
+  std::snprintf(secs, sizeof secs, "%.3f", s);
+  (out == "-" ? std::cerr : std::cout)
+      << "voxelize: " << G.nx << " x " << G.ny << " x " << G.nz << " grid, " << G.filledCount()
+      << " filled voxels, " << secs << " s\n";
+  return 0;
+}
+
+Command tetraReg("tetra", tetraCommand);
+Command voxelizeReg("voxelize", voxelizeCommand);
+
+}  // namespace
+}  // namespace scadform
