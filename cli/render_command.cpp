@@ -125,7 +125,7 @@ int renderCommand(int argc, char** argv) {
   std::vector<Output> outs;
   bool anyEcho = false;
   for (const std::string& o : outputs) {
-    std::string fmt = !exportFormat.empty() ? exportFormat : extensionOf(o);
+    std::string fmt = !exportFormat.empty() ? exportFormat : o == "-" ? "echo" : extensionOf(o);
     if (fmt.empty())
       return usageError("cannot tell the format of '" + o + "' (use --export-format)");
     if (fmt == "echo") anyEcho = true;

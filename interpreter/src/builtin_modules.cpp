@@ -250,8 +250,8 @@ NodePtr importFile(Evaluator& ev, const Arguments& args, const char* deprecatedN
                    const ast::ModuleInstantiation& inst) {
   if (deprecatedName)
     ev.log().message(Severity::Deprecated,
-                     std::string(deprecatedName) +
-                         "() will be removed in future releases. Use import() instead.",
+                     "The " + std::string(deprecatedName) +
+                         "() module will be removed in future releases. Use import() instead.",
                      &inst.loc);
   Args a(args, {"file", "layer", "convexity", "origin", "scale"});
   const Value* f = a.get("file");
@@ -532,7 +532,7 @@ NodePtr rotateExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const
 NodePtr dxfLinearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                          const ContextPtr& ctx) {
   ev.log().message(Severity::Deprecated,
-                   "dxf_linear_extrude() will be removed in future releases. Use "
+                   "The dxf_linear_extrude() module will be removed in future releases. Use "
                    "linear_extrude() instead.",
                    &inst.loc);
   return linearExtrude(ev, inst, args, ctx);
@@ -541,7 +541,7 @@ NodePtr dxfLinearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, co
 NodePtr dxfRotateExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                          const ContextPtr& ctx) {
   ev.log().message(Severity::Deprecated,
-                   "dxf_rotate_extrude() will be removed in future releases. Use "
+                   "The dxf_rotate_extrude() module will be removed in future releases. Use "
                    "rotate_extrude() instead.",
                    &inst.loc);
   return rotateExtrude(ev, inst, args, ctx);

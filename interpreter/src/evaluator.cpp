@@ -42,6 +42,12 @@ uint64_t printedElementCount(uint64_t n) {
   return steps & max32;
 }
 
+bool isLiteralNumber(const ast::Expr& e) {
+  if (e.kind == ast::ExprKind::Number) return true;
+  return e.kind == ast::ExprKind::Unary && (e.op == ast::Op::Negate || e.op == ast::Op::Plus) &&
+         isLiteralNumber(*e.operands[0]);
+}
+
 struct UnitsGuard {
   long& units;
   int amount;
@@ -167,7 +173,12 @@ const ast::FunctionDefinition* Evaluator::findFunction(Sym s, const Context& c,
       }
     }
     for (auto u = p->used.rbegin(); u != p->used.rend(); ++u) {
-      if (const auto* f = findFunction(s, **u, where)) return f;
+      const Context& lib = **u;
+      auto it = lib.defs ? lib.defs->functions.find(s) : decltype(lib.defs->functions.end()){};
+      if (lib.defs && it != lib.defs->functions.end()) {
+        where = lib.shared_from_this();
+        return it->second;
+      }
     }
   }
   return nullptr;
@@ -184,7 +195,13 @@ const ast::ModuleDefinition* Evaluator::findModule(Sym s, const Context& c,
       }
     }
     for (auto u = p->used.rbegin(); u != p->used.rend(); ++u) {
-      if (const auto* m = findModule(s, **u, where)) return m;
+      const Context& lib = **u;
+      if (!lib.defs) continue;
+      auto it = lib.defs->modules.find(s);
+      if (it != lib.defs->modules.end()) {
+        where = lib.shared_from_this();
+        return it->second;
+      }
     }
   }
   return nullptr;
@@ -231,7 +248,7 @@ bool Evaluator::iterate(const Value& v, const ast::Location& loc, F&& f) {
                      loc);
         return false;
       }
-      for (uint64_t i = 0; i < n; ++i) f(Value(r.at(i)));
+      for (uint64_t i = 0; i < n; ++i) f(Value(i == 0 ? r.begin : r.at(i)));
       return true;
     }
     case ValueType::Vector: {
@@ -302,6 +319,14 @@ Value Evaluator::eval(const ast::Expr& e, const ContextPtr& c) {
         Value s = eval(*e.operands[1], c);
         Value en = eval(*e.operands[2], c);
         if (!s.getDouble(sd) || !en.getDouble(ed)) return Value();
+        // openscad checks the direction only of ranges written with literal numbers.
+        if (isLiteralNumber(*e.operands[0]) && isLiteralNumber(*e.operands[1]) &&
+            isLiteralNumber(*e.operands[2])) {
+          if (sd > 0 && bd > ed)
+            log_.warning("begin is greater than the end, but step is positive", e.loc);
+          else if (sd < 0 && bd < ed)
+            log_.warning("begin is smaller than the end, but step is negative", e.loc);
+        }
         return Value(RangeValue{bd, sd, ed});
       }
       Value en = eval(*e.operands[1], c);
@@ -371,6 +396,11 @@ Value Evaluator::eval(const ast::Expr& e, const ContextPtr& c) {
 
 void Evaluator::assignSequential(const ast::AssignmentList& args, const ContextPtr& c) {
   for (const ast::Assignment& a : args) {
+    if (a.name.empty()) {
+      Value v = a.expr ? eval(*a.expr, c) : Value();
+      log_.warning("Assignment without variable name " + v.toEchoString(), a.loc);
+      continue;
+    }
     Sym s = sym(a.name);
     if (c->find(s)) {
       log_.warning("Ignoring duplicate variable assignment " + a.name + " = " +
@@ -458,7 +488,24 @@ void Evaluator::evalListElement(const ast::Expr& e, const ContextPtr& c, ValueLi
       return;
     }
     case K::LcEach: {
-      Value v = eval(*e.operands[0], c);
+      const ast::Expr& operand = *e.operands[0];
+      if (operand.kind >= K::LcFor) {
+        // `each` of a comprehension element flattens each element it generates.
+        ValueList inner;
+        evalListElement(operand, c, inner);
+        for (const Value& v : inner) {
+          if (v.isVector()) {
+            auto keep = v.vecPtr();
+            out.insert(out.end(), keep->begin(), keep->end());
+          } else if (v.isRange() || v.isString()) {
+            iterate(v, e.loc, [&](const Value& x) { out.push_back(x); });
+          } else if (!v.isUndef()) {
+            out.push_back(v);
+          }
+        }
+        return;
+      }
+      Value v = eval(operand, c);
       if (v.isVector()) {
         auto keep = v.vecPtr();
         out.insert(out.end(), keep->begin(), keep->end());
@@ -515,10 +562,14 @@ void Evaluator::doAssert(const ast::AssignmentList& args, const ContextPtr& c,
       msg = &a;
     }
   }
-  Value ok = cond && cond->expr ? eval(*cond->expr, c) : Value();
+  if (!cond || !cond->expr) {
+    log_.warning("Ignoring unknown variable 'condition'", loc);
+    fail("Assertion failed", loc);
+  }
+  Value ok = eval(*cond->expr, c);
   if (ok.toBool()) return;
   std::string text = "Assertion '";
-  text += cond && cond->expr ? printExpr(*cond->expr) : std::string("undef");
+  text += printExpr(*cond->expr);
   text += "' failed";
   if (msg && msg->expr) {
     Value m = eval(*msg->expr, c);
@@ -563,12 +614,18 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
     if (var.isFunction()) {
       const FunctionValue& f = var.function();
       return callFunction(callee.text, f.literal->args, f.literal->operands[0].get(), f.closure, e,
-                          c);
+                          c, e.loc);
     }
     ConstContextPtr where;
     if (const ast::FunctionDefinition* def = findFunction(s, *c, where))
-      return callFunction(def->name, def->params, def->body.get(), where, e, c);
+      return callFunction(def->name, def->params, def->body.get(), where, e, c, def->loc);
     if (callee.text == "parent_module") return callParentModule(evalArguments(e.args, c), e.loc);
+    if (callee.text == "is_undef" && e.args.size() == 1 && e.args[0].expr &&
+        e.args[0].expr->kind == ast::ExprKind::Identifier) {
+      // openscad looks the variable up silently here.
+      const ast::Expr& id = *e.args[0].expr;
+      return Value(lookupVariable(sym(id.text), *c, id.loc, true).isUndef());
+    }
     if (BuiltinFunction fn = findBuiltinFunction(callee.text)) {
       Arguments args = evalArguments(e.args, c);
       return fn(args, log_, e.loc);
@@ -582,8 +639,8 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
     return Value();
   }
   const FunctionValue& fv = f.function();
-  return callFunction("function", fv.literal->args, fv.literal->operands[0].get(), fv.closure, e,
-                      c);
+  return callFunction("function", fv.literal->args, fv.literal->operands[0].get(), fv.closure, e, c,
+                      e.loc);
 }
 
 void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
@@ -645,16 +702,23 @@ void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
 
 Value Evaluator::callFunction(const std::string& fname, const ast::AssignmentList& params,
                               const ast::Expr* body, const ConstContextPtr& defCtx,
-                              const ast::Expr& callExpr, const ContextPtr& caller) {
+                              const ast::Expr& callExpr, const ContextPtr& caller,
+                              const ast::Location& tailLimitLoc) {
   enterFrame(kFunctionUnits, "function", fname, callExpr.loc);
   UnitsGuard units{stackUnits_, kFunctionUnits};
   try {
     auto fc = std::make_shared<Context>(defCtx);
     bindParameters(*fc, params, defCtx, callExpr.args, caller, callExpr.loc);
     unsigned counter = 0;
+    // Like openscad, `$` bindings made by let in one tail iteration stay visible in the next.
+    // Contexts on the dynamic stack must outlive their entries there (declared before mark).
+    std::vector<ContextPtr> alive;
+    DynamicMark mark{dynamic_, dynamic_.size()};
     while (true) {
-      DynamicMark mark{dynamic_, dynamic_.size()};
-      if (fc->hasDollar) dynamic_.push_back(fc.get());
+      if (fc->hasDollar) {
+        dynamic_.push_back(fc.get());
+        alive.push_back(fc);
+      }
       ContextPtr lc = fc;
       const ast::Expr* x = body;
       const ast::Expr* tail = nullptr;
@@ -666,6 +730,7 @@ Value Evaluator::callFunction(const std::string& fname, const ast::AssignmentLis
         } else if (x->kind == K::Let) {
           auto next = std::make_shared<Context>(lc);
           assignSequential(x->args, next);
+          if (next->hasDollar) alive.push_back(next);
           lc = std::move(next);
           x = x->operands[0].get();
         } else if (x->kind == K::Assert) {
@@ -688,7 +753,7 @@ Value Evaluator::callFunction(const std::string& fname, const ast::AssignmentLis
       bindParameters(*next, params, defCtx, tail->args, lc, tail->loc);
       fc = std::move(next);
       if (counter++ == kMaxTailCalls)
-        fail("Recursion detected calling function '" + fname + "'", tail->loc);
+        fail("Recursion detected calling function '" + fname + "'", tailLimitLoc);
     }
   } catch (EvalError& err) {
     trace(err, fname, callExpr.loc);
@@ -861,7 +926,7 @@ void Evaluator::instantiateUserModule(const ast::ModuleDefinition& def,
 
 void Evaluator::instantiateChildrenStatement(const ast::ModuleInstantiation& inst,
                                              const ContextPtr& c, std::vector<NodePtr>& out) {
-  if (inst.name == "child")
+  if (inst.name == "child" && !childDeprecationShown_++)
     log_.message(Severity::Deprecated,
                  "child() will be removed in future releases. Use children() instead.");
   const Context* mc = findModuleContext(*c);

@@ -156,7 +156,8 @@ class Evaluator {
   Value evalCall(const ast::Expr& e, const ContextPtr& c);
   Value callFunction(const std::string& fname, const ast::AssignmentList& params,
                      const ast::Expr* body, const ConstContextPtr& defCtx,
-                     const ast::Expr& callExpr, const ContextPtr& caller);
+                     const ast::Expr& callExpr, const ContextPtr& caller,
+                     const ast::Location& tailLimitLoc);
   void bindParameters(Context& fc, const ast::AssignmentList& params, const ConstContextPtr& defCtx,
                       const ast::AssignmentList& callArgs, const ContextPtr& caller,
                       const ast::Location& callLoc);
@@ -186,6 +187,7 @@ class Evaluator {
   std::vector<std::string> moduleStack_;
   long stackUnits_ = 0;
   int exprDepth_ = 0;
+  int childDeprecationShown_ = 0;
 
  public:
   // Frequently used symbols.

@@ -85,12 +85,21 @@ void collectReassignments(const ast::Scope& scope, std::vector<Reassignment>& ou
   for (const auto& child : scope.children) walk(*child);
 }
 
+// Reassignment warnings, with the rules openscad 2021.01's parser applies (observed):
+// both in the main program file: "x was assigned on line N but was overwritten"; both in
+// one other file (a used library, or an included file on different lines): the same with
+// ` of "FILE"` after the line; main file overwritten by an included file: ` of "MAIN"`; an
+// included file's assignment overwritten by the main file, and -D assignments: silent.
 void reportReassignments(const ast::File& file, Log& log, const std::string& mainFile,
                          int commandLineFromLine) {
   std::vector<Reassignment> list;
+  const std::string mainName = log.displayName(mainFile);
+  auto nameOf = [&](const ast::Location& l) {
+    return l.file ? log.displayName(*l.file) : std::string();
+  };
   auto fromCommandLine = [&](const ast::Assignment& a) {
-    return commandLineFromLine > 0 && a.loc.file && a.loc.firstLine >= commandLineFromLine &&
-           log.displayName(*a.loc.file) == log.displayName(mainFile);
+    return commandLineFromLine > 0 && a.loc.firstLine >= commandLineFromLine &&
+           nameOf(a.loc) == mainName;
   };
   collectReassignments(file.scope, list, fromCommandLine);
   // Parse order: by position when everything is in one file (includes keep walk order).
@@ -102,10 +111,19 @@ void reportReassignments(const ast::File& file, Log& log, const std::string& mai
       return before(a.second->loc, b.second->loc);
     });
   for (const auto& r : list) {
+    const std::string prev = nameOf(r.first->loc), curr = nameOf(r.second->loc);
     std::string text =
         r.second->name + " was assigned on line " + std::to_string(r.first->loc.firstLine);
-    if (r.first->loc.file && log.displayName(*r.first->loc.file) != log.displayName(mainFile))
-      text += " of \"" + log.displayName(*r.first->loc.file) + "\"";
+    if (prev == mainName && curr == mainName) {
+      // plain form
+    } else if (prev == curr) {
+      if (r.first->loc.firstLine == r.second->loc.firstLine) continue;
+      text += " of \"" + prev + "\"";
+    } else if (prev == mainName) {
+      text += " of \"" + prev + "\"";
+    } else {
+      continue;
+    }
     text += " but was overwritten";
     log.message(Severity::Warning, text, &r.second->loc);
   }
