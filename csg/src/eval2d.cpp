@@ -233,6 +233,47 @@ Geometry boolean2D(Evaluator& ev, BoolOp op, const std::vector<Geometry>& childr
   return geometryOf(clipperBoolean(op, polys));
 }
 
+Geometry resize2D(const scad::Node& node, const Geometry& g) {
+  if (!g.is2D() || !g.poly2) return g;
+  const BBox2 b = bbox2(*g.poly2);
+  if (b.empty) return g;
+  double newsize[2] = {0, 0};
+  bool autos[2] = {false, false};
+  if (const scad::Param* p = node.param("newsize")) {
+    if (p->kind == scad::Param::Kind::List) {
+      for (size_t i = 0; i < 2 && i < p->list.size(); ++i)
+        if (p->list[i].kind == scad::Param::Kind::Number) newsize[i] = p->list[i].number;
+    } else if (p->kind == scad::Param::Kind::Number) {
+      newsize[0] = newsize[1] = p->number;
+    }
+  }
+  if (const scad::Param* p = node.param("auto")) {
+    if (p->kind == scad::Param::Kind::List) {
+      for (size_t i = 0; i < 2 && i < p->list.size(); ++i) {
+        const scad::Param& q = p->list[i];
+        autos[i] = (q.kind == scad::Param::Kind::Bool && q.boolean) ||
+                   (q.kind == scad::Param::Kind::Number && q.number != 0);
+      }
+    } else if (p->kind == scad::Param::Kind::Bool) {
+      autos[0] = autos[1] = p->boolean;
+    }
+  }
+  double scale[2] = {1, 1}, autoscale = 0;
+  for (int i = 0; i < 2; ++i) {
+    const double size = b.max[i] - b.min[i];
+    if (newsize[i] > 0 && size > 0) {
+      scale[i] = newsize[i] / size;
+      autoscale = std::max(autoscale, scale[i]);
+    }
+  }
+  for (int i = 0; i < 2; ++i)
+    if (newsize[i] <= 0 && autos[i] && autoscale > 0) scale[i] = autoscale;
+  Mat4 m = identity4();
+  m[0][0] = scale[0];
+  m[1][1] = scale[1];
+  return geometryOf(transformPolygon(*g.poly2, m));
+}
+
 Geometry hull2D(Evaluator& ev, const std::vector<Geometry>& children) {
   (void)ev;
   return geometryOf(convexHull(polygonsOf(children)));

@@ -41,6 +41,11 @@ std::string locationSuffix(const scad::ast::Location& loc);
 /// A parameter value printed as openscad's echo prints it (strings quoted).
 std::string paramText(const scad::Param& p);
 
+/// resize(newsize, auto) of a 2D shape: x and y scaled to newsize where it is > 0, the others
+/// by the largest of those factors where `auto` is set (newsize's z is ignored), as openscad.
+/// The 3D evaluator calls it for resize nodes whose children are 2D.
+Geometry resize2D(const scad::Node& node, const Geometry& g);
+
 // ----- triangulation (triangulate.cpp, CGAL constrained Delaunay) --------------------
 
 /// Triangulates a sanitized polygon with holes (even-odd nesting) without adding points.

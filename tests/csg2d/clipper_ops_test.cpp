@@ -105,3 +105,24 @@ TEST(Minkowski2D, SquarePlusCircle) {
   expectSameSolid("linear_extrude(1) minkowski() { square([10,5]); circle(1, $fn=8); }",
                   prism(minkowskiPolygons({&a, &b})), 1e-5, false);
 }
+
+TEST(Resize2D, NewsizeAndAuto) {
+  REQUIRE_OPENSCAD();
+  auto node = [](std::vector<double> size, bool autoAll) {
+    scad::Node n;
+    n.name = "resize";
+    std::vector<scad::Param> s;
+    for (double d : size) s.push_back(scad::Param::makeNumber(d));
+    std::vector<scad::Param> a(3, scad::Param::makeBool(autoAll));
+    n.params = {{"newsize", scad::Param::makeList(s)}, {"auto", scad::Param::makeList(a)}};
+    return n;
+  };
+  const Geometry c = Geometry::of(makeCircle(2, 10));
+  const Geometry r = resize2D(node({8, 0, 0}, true), c);
+  ASSERT_TRUE(r.is2D());
+  expectSameSolid("linear_extrude(1) resize([8,0], auto=true) circle(2, $fn=10);", prism(*r.poly2));
+  const Geometry s = resize2D(node({3, 6, 0}, false), Geometry::of(makeSquare(4, 2, false)));
+  expectSameSolid("linear_extrude(1) resize([3,6]) square([4,2]);", prism(*s.poly2));
+  const Geometry k = resize2D(node({0, 6, 0}, false), Geometry::of(makeSquare(4, 2, false)));
+  expectSameSolid("linear_extrude(1) resize([0,6]) square([4,2]);", prism(*k.poly2));
+}
