@@ -136,4 +136,11 @@ void Driver::syntaxError(const ast::Location&) {
   failed = true;
 }
 
+void Driver::stackExhausted() {
+  messages.push_back({ast::ParseMessage::Severity::Error,
+                      "ERROR: Parser error: memory exhausted in file " +
+                          errorName(frame().absPath) + ", line " + std::to_string(frame().line)});
+  failed = true;
+}
+
 }  // namespace scad::grammar

@@ -45,6 +45,11 @@ class Driver {
   /// Advances the current position over `text` and returns the token's span.
   ast::Location advance(const char* text, size_t len);
   ast::Location here() const;
+  /// Moves the current position back to the start of `loc` (after yyless(0)).
+  void rewindTo(const ast::Location& loc) {
+    frame().line = loc.firstLine;
+    frame().column = loc.firstColumn;
+  }
   ast::Location tokenLoc;    // span of the text matched last
   ast::Location tokenStart;  // where the string or `use` being scanned began
   std::string stringBuffer;  // decoded content of the string being scanned
@@ -52,6 +57,7 @@ class Driver {
 
   // Used by the parser.
   void syntaxError(const ast::Location& loc);
+  void stackExhausted();
   std::vector<std::shared_ptr<ast::Scope>> scopes;  // back() receives statements
   ast::Scope& scope() { return *scopes.back(); }
 

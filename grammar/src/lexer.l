@@ -73,8 +73,14 @@ include[ \t\r\n]*"<"  { BEGIN(cond_include); DRV.includeName.clear(); }
                         std::string name = DRV.includeName;
                         DRV.pushInclude(name);
                       }
-[\t\r\n]              { }
-<<EOF>>               { DRV.lexerError("File end while in include", DRV.frame().line);
+[\t\r\n]              { /* openscad stops before the newline, on the same line */
+                        BEGIN(INITIAL);
+                        yyless(0);
+                        DRV.rewindTo(LOC);
+                        DRV.lexerError("Unterminated include statement", LOC.firstLine);
+                        return Parser::make_TOK_ERROR(LOC); }
+<<EOF>>               { BEGIN(INITIAL);
+                        DRV.lexerError("Unterminated include statement", DRV.frame().line);
                         return Parser::make_TOK_ERROR(DRV.here()); }
 }
 
@@ -89,12 +95,18 @@ use[ \t\r\n]*"<"      { BEGIN(cond_use); DRV.includeName.clear(); DRV.tokenStart
                         l.lastColumn = LOC.lastColumn;
                         return Parser::make_TOK_USE(resolved, l);
                       }
-[\t\r\n]              { }
-<<EOF>>               { DRV.lexerError("File end while in use", DRV.frame().line);
+[\t\r\n]              { /* openscad stops before the newline, on the same line */
+                        BEGIN(INITIAL);
+                        yyless(0);
+                        DRV.rewindTo(LOC);
+                        DRV.lexerError("Unterminated use statement", LOC.firstLine);
+                        return Parser::make_TOK_ERROR(LOC); }
+<<EOF>>               { BEGIN(INITIAL);
+                        DRV.lexerError("Unterminated use statement", DRV.frame().line);
                         return Parser::make_TOK_ERROR(DRV.here()); }
 }
 
-<<EOF>>               {
+<INITIAL><<EOF>>      {
                         if (!DRV.popInclude()) return Parser::make_TOK_EOF(DRV.here());
                       }
 

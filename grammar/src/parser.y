@@ -35,7 +35,7 @@ using ExprList = std::vector<ast::ExprPtr>;
 
 // Spans: a rule covers its first to its last symbol; an empty rule sits where the previous
 // symbol ended.
-#define YYLLOC_DEFAULT(Current, Rhs, N)                                  \
+#define SCAD_LOCATION_SPAN(Current, Rhs, N)                              \
   do {                                                                   \
     if (N) {                                                             \
       (Current).file = YYRHSLOC(Rhs, 1).file;                            \
@@ -54,6 +54,20 @@ using ExprList = std::vector<ast::ExprPtr>;
 %code {
 #include "driver.h"
 #include "nodes.h"
+
+// openscad's parser (bison's C skeleton, YYMAXDEPTH 20000) gives up with "memory exhausted"
+// when its stack reaches 20000 states; ours is a growing vector, but we stop at the same depth
+// so that the same inputs fail with the same message. Reductions see every stack maximum
+// (the stack only grows by shifts, and a shift is followed by a reduction or the end).
+constexpr size_t kMaxParserDepth = 20000;
+#define YYLLOC_DEFAULT(Current, Rhs, N)           \
+  do {                                            \
+    SCAD_LOCATION_SPAN(Current, Rhs, N);          \
+    if (static_cast<size_t>(yystack_.size()) >= kMaxParserDepth) {     \
+      drv.stackExhausted();                       \
+      YYABORT;                                    \
+    }                                             \
+  } while (0)
 
 scad::grammar::Parser::symbol_type scadyylex(void* yyscanner);
 
@@ -302,7 +316,7 @@ multiplication
 
 unary
   : exponent  { $$ = std::move($1); }
-  | '+' unary  { $$ = unary(Op::Plus, std::move($2), @$); }
+  | '+' unary  { $$ = std::move($2); }  /* openscad drops a unary plus: +"a" is "a" */
   | '-' unary  { $$ = unary(Op::Negate, std::move($2), @$); }
   | '!' unary  { $$ = unary(Op::Not, std::move($2), @$); }
   ;

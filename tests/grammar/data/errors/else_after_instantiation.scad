@@ -1,0 +1,1 @@
+cube() else sphere();

@@ -1,0 +1,2 @@
+include <nofile.scad>
+echo(1);

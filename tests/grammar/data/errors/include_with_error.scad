@@ -1,0 +1,3 @@
+echo(0);
+include <inc/bad_inner.scad>
+echo(1);

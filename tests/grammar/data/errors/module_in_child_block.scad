@@ -1,0 +1,3 @@
+translate([1, 0, 0]) {
+  module m() cube();
+}

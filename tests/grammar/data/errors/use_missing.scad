@@ -1,0 +1,2 @@
+use <nofile.scad>
+echo(1);
