@@ -333,13 +333,13 @@ Value fn_chr(const Arguments& a, Log&, const ast::Location&) {
   return Value(std::move(out));
 }
 
-// The first code point of a UTF-8 string (invalid sequences give their first byte).
+// The code point of the first character (precondition: valid UTF-8, not empty).
 uint32_t firstCodePoint(const std::string& s) {
   unsigned char c = static_cast<unsigned char>(s[0]);
-  int extra = c >= 0xF0 ? 3 : c >= 0xE0 ? 2 : c >= 0xC0 ? 1 : 0;
-  if (extra == 0 || s.size() <= static_cast<size_t>(extra)) return c;
-  uint32_t cp = c & (0x3F >> extra);
-  for (int i = 1; i <= extra; ++i) cp = (cp << 6) | (static_cast<unsigned char>(s[i]) & 0x3F);
+  size_t len = utf8CharLength(c);
+  if (len == 1) return c;
+  uint32_t cp = c & (0x7F >> len);
+  for (size_t i = 1; i < len; ++i) cp = (cp << 6) | (static_cast<unsigned char>(s[i]) & 0x3F);
   return cp;
 }
 
@@ -356,6 +356,10 @@ Value fn_ord(const Arguments& a, Log& log, const ast::Location& loc) {
     log.warning("ord() argument " + v.toEchoString() + " is not of type string", loc);
     return Value();
   }
+  if (!utf8Valid(v.str())) {
+    log.warning("ord() argument '" + v.str() + "' is not a valid utf8 string", loc);
+    return Value();
+  }
   if (v.str().empty()) return Value();
   return Value(static_cast<double>(firstCodePoint(v.str())));
 }
@@ -366,10 +370,10 @@ Value fn_ord(const Arguments& a, Log& log, const ast::Location& loc) {
 std::vector<std::string> codePoints(const std::string& s) {
   std::vector<std::string> out;
   for (size_t i = 0; i < s.size();) {
-    size_t j = i + 1;
-    while (j < s.size() && (static_cast<unsigned char>(s[j]) & 0xC0) == 0x80) ++j;
-    out.push_back(s.substr(i, j - i));
-    i = j;
+    size_t len = utf8CharLength(static_cast<unsigned char>(s[i]));
+    if (i + len > s.size()) break;
+    out.push_back(s.substr(i, len));
+    i += len;
   }
   return out;
 }
@@ -462,7 +466,8 @@ Value fn_search(const Arguments& a, Log& log, const ast::Location& loc) {
       if (table.isVector()) {
         const ValueList& t = table.vec();
         for (size_t j = 0; j < t.size() && !full(matches.size()); ++j) {
-          bool match = key.isVector() ? t[j] == key : entryMatches(t[j], key, column);
+          // A vector key matches a whole entry or the entry's column.
+          bool match = entryMatches(t[j], key, column) || (key.isVector() && t[j] == key);
           if (match) matches.push_back(Value(double(j)));
         }
       }
@@ -492,13 +497,21 @@ std::string fixedNotation(double d) {
   return buf;
 }
 
-// openscad's seed for a number: integral seeds are taken modulo 2^31 - 1 (as a signed
-// remainder, then as 32 bits), which reproduces its sequences for integral seeds; for
-// fractional seeds openscad's mapping is not reproduced (we use the integral part).
 uint32_t seedFor(double d) {
-  if (!std::isfinite(d) || std::fabs(d) >= 9.2e18) return 0;
-  int64_t i = static_cast<int64_t>(d);
-  return static_cast<uint32_t>(i % 2147483647);
+  // Found by experiment: openscad's generator for seed x is std::mt19937 seeded with x taken
+  // modulo the prime 2^31 - 1 as an exact rational (x = m * 2^e, and 2^31 = 1 there), as a
+  // signed remainder, then as 32 bits. That is x itself for integral 0 <= x < 2^31 - 1,
+  // wraps negative integers (-1 -> 4294967295), and reproduces fractional seeds too
+  // (0.5 -> 2^30, 0.001 -> 1393716887).
+  if (!std::isfinite(d) || d == 0) return 0;
+  const uint64_t p = 2147483647;
+  int exponent;
+  double fraction = std::frexp(std::fabs(d), &exponent);
+  uint64_t m = static_cast<uint64_t>(std::ldexp(fraction, 53));
+  int k = ((exponent - 53) % 31 + 31) % 31;
+  uint64_t r = (m % p) * ((uint64_t(1) << k) % p) % p;
+  int64_t s = d < 0 ? -static_cast<int64_t>(r) : static_cast<int64_t>(r);
+  return static_cast<uint32_t>(s);
 }
 
 Value fn_rands(const Arguments& a, Log& log, const ast::Location& loc) {
@@ -538,8 +551,13 @@ Value fn_rands(const Arguments& a, Log& log, const ast::Location& loc) {
   }
   if (seeded) randomGenerator().seed(seedFor(seed));
   if (low > high) std::swap(low, high);
-  std::uniform_real_distribution<double> distribution(low, high);
   ValueList out;
+  if (low == high) {
+    // No draws: the sequence of later unseeded calls is unaffected, as in openscad.
+    out.assign(n, Value(low));
+    return Value(std::move(out));
+  }
+  std::uniform_real_distribution<double> distribution(low, high);
   out.reserve(n);
   for (uint64_t i = 0; i < n; ++i) out.push_back(Value(distribution(randomGenerator())));
   return Value(std::move(out));

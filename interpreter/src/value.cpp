@@ -37,23 +37,51 @@ const std::shared_ptr<const ValueList>& emptyList() {
 // ---------------------------------------------------------------------------------------------
 // UTF-8
 
+size_t utf8CharLength(unsigned char lead) {
+  if (lead < 0xC0) return 1;  // ASCII, or a stray continuation byte
+  if (lead < 0xE0) return 2;
+  if (lead < 0xF0) return 3;
+  if (lead < 0xF8) return 4;
+  if (lead < 0xFC) return 5;
+  if (lead < 0xFE) return 6;
+  return 1;
+}
+
 size_t utf8Length(const std::string& s) {
   size_t n = 0;
-  for (unsigned char c : s) {
-    if ((c & 0xC0) != 0x80) ++n;
+  for (size_t i = 0; i < s.size();) {
+    size_t len = utf8CharLength(static_cast<unsigned char>(s[i]));
+    if (i + len > s.size()) break;
+    i += len;
+    ++n;
   }
   return n;
 }
 
 size_t utf8Offset(const std::string& s, size_t index) {
-  size_t n = 0;
-  for (size_t i = 0; i < s.size(); ++i) {
-    if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80) {
-      if (n == index) return i;
-      ++n;
-    }
+  size_t i = 0;
+  for (size_t n = 0; n < index && i < s.size(); ++n) {
+    i += utf8CharLength(static_cast<unsigned char>(s[i]));
   }
-  return s.size();
+  return std::min(i, s.size());
+}
+
+bool utf8Valid(const std::string& s) {
+  for (size_t i = 0; i < s.size();) {
+    unsigned char c = static_cast<unsigned char>(s[i]);
+    size_t len = c < 0x80 ? 1 : c < 0xC2 ? 0 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : c < 0xF5 ? 4 : 0;
+    if (len == 0 || i + len > s.size()) return false;
+    uint32_t cp = len == 1 ? c : (c & (0x7F >> len));
+    for (size_t k = 1; k < len; ++k) {
+      unsigned char d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    static const uint32_t minimum[5] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < minimum[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += len;
+  }
+  return true;
 }
 
 void appendUtf8(std::string& out, uint32_t cp) {

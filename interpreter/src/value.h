@@ -28,7 +28,8 @@ struct RangeValue {
   /// [0:0.1:0.3] has 4 values. Counts above UINT32_MAX are returned as-is; the caller applies
   /// OpenSCAD's loop limits.
   uint64_t numValues() const;
-  double at(uint64_t i) const { return begin + step * double(i); }
+  /// The i-th value (the first is `begin` even when the step is infinite).
+  double at(uint64_t i) const { return i == 0 ? begin : begin + step * double(i); }
 };
 
 /// A function value: a function literal, together with the context it was created in.
@@ -126,10 +127,15 @@ double sin_degrees(double x);
 double cos_degrees(double x);
 double tan_degrees(double x);
 
-/// UTF-8 helpers for code-point indexing (invalid bytes count as one code point each).
+/// UTF-8 helpers for code-point indexing. Like openscad (glib), a character's byte length is
+/// read from its lead byte alone, and a last character cut short by the end of the string
+/// does not count: len("ab\xC3") is 2, len("\xC3(") is 1.
+size_t utf8CharLength(unsigned char lead);
 size_t utf8Length(const std::string& s);
 /// Byte offset of code point `index` (s.size() when past the end).
 size_t utf8Offset(const std::string& s, size_t index);
+/// True when `s` is well-formed UTF-8.
+bool utf8Valid(const std::string& s);
 /// Appends the UTF-8 encoding of code point `cp` (precondition: valid scalar value).
 void appendUtf8(std::string& out, uint32_t cp);
 

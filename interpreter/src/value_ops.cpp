@@ -276,6 +276,16 @@ Value multiplyVectors(const ValueList& a, const ValueList& b, Log& log, const as
   return Value();
 }
 
+// One-character ASCII strings, made once: indexing strings in loops is common.
+const Value& asciiCharacter(char c) {
+  static const std::vector<Value> table = [] {
+    std::vector<Value> t;
+    for (int i = 0; i < 128; ++i) t.push_back(Value(std::string(1, static_cast<char>(i))));
+    return t;
+  }();
+  return table[static_cast<unsigned char>(c) & 0x7F];
+}
+
 // --- comparison
 // -----------------------------------------------------------------------------------
 
@@ -478,18 +488,20 @@ Value indexOp(const Value& v, const Value& index, Log& /*log*/, const ast::Locat
       const std::string& s = v.str();
       if (v.isAscii()) {
         if (i >= s.size()) return Value();
-        return Value(std::string(1, s[i]));
+        return asciiCharacter(s[i]);
       }
       if (i >= v.length()) return Value();
       size_t begin = utf8Offset(s, i);
-      size_t end = begin + 1;
-      while (end < s.size() && (static_cast<unsigned char>(s[end]) & 0xC0) == 0x80) ++end;
-      return Value(s.substr(begin, end - begin));
+      size_t len = utf8CharLength(static_cast<unsigned char>(s[begin]));
+      return Value(s.substr(begin, len));
     }
     case ValueType::Range: {
+      // openscad indexes a range's parameters, not its values: [0:2:10][2] is 10.
       const RangeValue& r = v.range();
-      if (i >= r.numValues()) return Value();
-      return Value(r.at(i));
+      if (i == 0) return Value(r.begin);
+      if (i == 1) return Value(r.step);
+      if (i == 2) return Value(r.end);
+      return Value();
     }
     default:
       return Value();

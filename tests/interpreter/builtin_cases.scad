@@ -349,3 +349,8 @@ echo(search("abc", "abcabc", 0), search([1, 3], [1, 2, 3, 4, 3], 0), search("ab"
 echo(search("ab", [["a", 1]], 0), search("ab", [["a", 1]], 2), search("", [[1]]), search("a", "", 0));
 echo(lookup(1.1, [[1, 0.1], [2, 0.2]]), lookup(-1, [[-2, 4], [0, 0], [2, 4]]), lookup(7, [[0, 0], [10, 100]]), lookup(1, [[0, 0], [0, 10]]));
 echo(dxf_dim(), dxf_cross(), dxf_dim(file = "x.dxf"), is_undef(), is_list([0:1]), is_num(1/0), is_num(0/0), version_num());
+echo(rands(0, 1, 2, 42), rands(5, 5, 3), rands(0, 1, 2), rands(0, 1, 1, 0.5), rands(0, 1, 1, 1.25), rands(-1, 1, 2, 7.5));
+echo(rands(0, 1, 1, -1), rands(0, 1, 1, -2), rands(0, 1, 1, 4294967296), rands(0, 1, 1, 2147483648), rands(0, 1, 1, 1e10), rands(0, 1, 1, -1e10), rands(0, 1, 1, 1/3), rands(0, 1, 1, 1e300), rands(0, 1, 1, -1e-300), rands(0, 1, 1, 123.456));
+echo(rands(0, 1, 1, 0/0), rands(0, 1, 2, 1e-3), rands(0, 1, 1, -7.25), rands(3, 1, 2, 3));
+echo(search([["a", 1]], [[["a", 1], 9]]), search([[3, "b"]], [[1, "a"], [3, "b"]]), search([[1]], [[1], [[1], 2]], 0));
+echo(search("c", [["x", "c"], ["c", "x"]], 0, 1), search([1, 4], [[0, 1], [4, 4]], 0, 1));
