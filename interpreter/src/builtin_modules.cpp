@@ -1,5 +1,7 @@
 // Builtin modules: argument resolution into Nodes whose parameters are those openscad's
 // `.csg` dump prints, in its order (transforms become one 4x4 `multmatrix`).
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -48,6 +50,28 @@ class Args {
       }
     }
   }
+  /// As above, with openscad's argument warnings: `positional` are the parameters that may be
+  /// given by position, `named` the further ones accepted by name.
+  Args(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+       std::initializer_list<const char*> positional, std::initializer_list<const char*> named)
+      : Args(args, positional) {
+    size_t unnamed = 0;
+    for (const CallArgument& a : args) {
+      if (a.name.empty()) {
+        ++unnamed;
+        continue;
+      }
+      if (a.name[0] == '$') continue;
+      bool known = false;
+      for (const char* p : positional)
+        if (a.name == p) known = true;
+      for (const char* p : named)
+        if (a.name == p) known = true;
+      if (!known) ev.log().warning("variable " + a.name + " not specified as parameter", inst.loc);
+    }
+    if (unnamed > positional.size())
+      ev.log().warning("Too many unnamed arguments supplied", inst.loc);
+  }
   const Value* get(const std::string& name) const {
     auto it = values_.find(name);
     return it == values_.end() ? nullptr : &it->second;
@@ -73,15 +97,32 @@ NodePtr node(const char* name) {
   return n;
 }
 
-void addFragments(Evaluator& ev, Node& n) {
+void addFragments(Evaluator& ev, Node& n, const ast::ModuleInstantiation* inst = nullptr) {
   auto num = [&](const char* name, double dflt) {
     Value v = ev.dynamicValue(name);
     double d;
     return v.getDouble(d) ? d : dflt;
   };
-  n.params.emplace_back("$fn", Param::makeNumber(num("$fn", 0)));
-  n.params.emplace_back("$fa", Param::makeNumber(num("$fa", 12)));
-  n.params.emplace_back("$fs", Param::makeNumber(num("$fs", 2)));
+  double fn = num("$fn", 0), fa = num("$fa", 12), fs = num("$fs", 2);
+  if (fa < 0.01) {
+    if (inst) ev.log().warning("$fa too small - clamping to 0.010000", inst->loc);
+    fa = 0.01;
+  }
+  if (fs < 0.01) {
+    if (inst) ev.log().warning("$fs too small - clamping to 0.010000", inst->loc);
+    fs = 0.01;
+  }
+  n.params.emplace_back("$fn", Param::makeNumber(fn));
+  n.params.emplace_back("$fa", Param::makeNumber(fa));
+  n.params.emplace_back("$fs", Param::makeNumber(fs));
+}
+
+bool allNumbers(const Value& v, size_t n) {
+  if (!v.isVector() || v.vec().size() != n) return false;
+  double d;
+  for (const Value& x : v.vec())
+    if (!x.getDouble(d)) return false;
+  return true;
 }
 
 bool numbers(const Value& v, size_t n, double* out) {
@@ -123,11 +164,16 @@ NodePtr withChildren(NodePtr n, Evaluator& ev, const ast::ModuleInstantiation& i
 
 // ---- 3D primitives
 
-NodePtr cube(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
+NodePtr cube(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
              const ContextPtr&) {
-  Args a(args, {"size", "center"});
+  Args a(ev, inst, args, {"size", "center"}, {});
   double s[3] = {1, 1, 1};
   if (const Value* v = a.get("size")) {
+    double d0;
+    if (!v->isUndef() && !v->getDouble(d0) && !allNumbers(*v, 3))
+      ev.log().warning("Unable to convert cube(size=" + v->toEchoString() +
+                           ", ...) parameter to a number or a vec3 of numbers",
+                       inst.loc);
     double d;
     if (v->getDouble(d))
       s[0] = s[1] = s[2] = d;
@@ -140,29 +186,33 @@ NodePtr cube(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
   return n;
 }
 
-NodePtr sphere(Evaluator& ev, const ast::ModuleInstantiation&, const Arguments& args,
+NodePtr sphere(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                const ContextPtr&) {
-  Args a(args, {"r"});
+  Args a(ev, inst, args, {"r"}, {"d"});
   double r = 1;
+  if (a.has("d") && a.has("r"))
+    ev.log().warning("Ignoring radius variable 'r' as diameter 'd' is defined too.", inst.loc);
   if (a.has("d"))
     r = a.number("d", 2) / 2;
   else
     r = a.number("r", 1);
   auto n = node("sphere");
-  addFragments(ev, *n);
+  addFragments(ev, *n, &inst);
   n->params.emplace_back("r", Param::makeNumber(r));
   return n;
 }
 
-NodePtr cylinder(Evaluator& ev, const ast::ModuleInstantiation&, const Arguments& args,
+NodePtr cylinder(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                  const ContextPtr&) {
-  Args a(args, {"h", "r1", "r2", "center"});
+  Args a(ev, inst, args, {"h", "r1", "r2", "center"}, {"r", "d", "d1", "d2"});
+  if ((a.has("r") && (a.has("r1") || a.has("r2"))) || (a.has("d") && (a.has("d1") || a.has("d2"))))
+    ev.log().warning("Cylinder parameters ambiguous", inst.loc);
   double h = a.number("h", 1);
   double r = a.has("d") ? a.number("d", 2) / 2 : a.number("r", 1);
   double r1 = a.has("d1") ? a.number("d1", 2) / 2 : a.number("r1", r);
   double r2 = a.has("d2") ? a.number("d2", 2) / 2 : a.number("r2", r);
   auto n = node("cylinder");
-  addFragments(ev, *n);
+  addFragments(ev, *n, &inst);
   n->params.emplace_back("h", Param::makeNumber(h));
   n->params.emplace_back("r1", Param::makeNumber(r1));
   n->params.emplace_back("r2", Param::makeNumber(r2));
@@ -170,13 +220,18 @@ NodePtr cylinder(Evaluator& ev, const ast::ModuleInstantiation&, const Arguments
   return n;
 }
 
-NodePtr polyhedron(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
+NodePtr polyhedron(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                    const ContextPtr&) {
-  Args a(args, {"points", "faces", "convexity"});
+  Args a(ev, inst, args, {"points", "faces", "convexity"}, {"triangles"});
   auto n = node("polyhedron");
   const Value* pts = a.get("points");
   const Value* faces = a.get("faces");
-  if (!faces) faces = a.get("triangles");
+  if (!faces && a.has("triangles")) {
+    ev.log().message(Severity::Deprecated,
+                     "polyhedron(triangles=[]) will be removed in future releases. Use "
+                     "polyhedron(faces=[]) instead.");
+    faces = a.get("triangles");
+  }
   n->params.emplace_back("points", pts ? toParam(*pts) : Param());
   n->params.emplace_back("faces", faces ? toParam(*faces) : Param());
   n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
@@ -185,11 +240,16 @@ NodePtr polyhedron(Evaluator&, const ast::ModuleInstantiation&, const Arguments&
 
 // ---- 2D primitives
 
-NodePtr square(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
+NodePtr square(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                const ContextPtr&) {
-  Args a(args, {"size", "center"});
+  Args a(ev, inst, args, {"size", "center"}, {});
   double s[2] = {1, 1};
   if (const Value* v = a.get("size")) {
+    double d0;
+    if (!v->isUndef() && !v->getDouble(d0) && !allNumbers(*v, 2))
+      ev.log().warning("Unable to convert square(size=" + v->toEchoString() +
+                           ", ...) parameter to a number or a vec2 of numbers",
+                       inst.loc);
     double d;
     if (v->getDouble(d))
       s[0] = s[1] = d;
@@ -202,19 +262,19 @@ NodePtr square(Evaluator&, const ast::ModuleInstantiation&, const Arguments& arg
   return n;
 }
 
-NodePtr circle(Evaluator& ev, const ast::ModuleInstantiation&, const Arguments& args,
+NodePtr circle(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                const ContextPtr&) {
-  Args a(args, {"r"});
+  Args a(ev, inst, args, {"r"}, {"d"});
   double r = a.has("d") ? a.number("d", 2) / 2 : a.number("r", 1);
   auto n = node("circle");
-  addFragments(ev, *n);
+  addFragments(ev, *n, &inst);
   n->params.emplace_back("r", Param::makeNumber(r));
   return n;
 }
 
-NodePtr polygon(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
+NodePtr polygon(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                 const ContextPtr&) {
-  Args a(args, {"points", "paths", "convexity"});
+  Args a(ev, inst, args, {"points", "paths", "convexity"}, {});
   auto n = node("polygon");
   const Value* pts = a.get("points");
   const Value* paths = a.get("paths");
@@ -224,10 +284,11 @@ NodePtr polygon(Evaluator&, const ast::ModuleInstantiation&, const Arguments& ar
   return n;
 }
 
-NodePtr text(Evaluator& ev, const ast::ModuleInstantiation&, const Arguments& args,
+NodePtr text(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
              const ContextPtr&) {
-  Args a(args, {"text", "size", "font", "halign", "valign", "spacing", "direction", "language",
-                "script"});
+  Args a(ev, inst, args,
+         {"text", "size", "font", "halign", "valign", "spacing", "direction", "language", "script"},
+         {});
   auto str = [&](const char* k, const char* dflt) {
     const Value* v = a.get(k);
     return Param::makeString(v && v->isString() ? v->str() : std::string(dflt));
@@ -253,7 +314,8 @@ NodePtr importFile(Evaluator& ev, const Arguments& args, const char* deprecatedN
                      "The " + std::string(deprecatedName) +
                          "() module will be removed in future releases. Use import() instead.",
                      &inst.loc);
-  Args a(args, {"file", "layer", "convexity", "origin", "scale"});
+  Args a(ev, inst, args, {"file", "layer", "convexity", "origin", "scale"},
+         {"width", "height", "filename", "center", "dpi", "id"});
   const Value* f = a.get("file");
   const Value* layer = a.get("layer");
   auto n = node("import");
@@ -287,9 +349,9 @@ NodePtr importDxf(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arg
   return importFile(ev, args, "import_dxf", inst);
 }
 
-NodePtr surface(Evaluator&, const ast::ModuleInstantiation&, const Arguments& args,
+NodePtr surface(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                 const ContextPtr&) {
-  Args a(args, {"file", "center", "convexity"});
+  Args a(ev, inst, args, {"file", "center", "convexity"}, {"invert"});
   const Value* f = a.get("file");
   auto n = node("surface");
   n->params.emplace_back("file", Param::makeString(f && f->isString() ? f->str() : ""));
@@ -303,9 +365,16 @@ NodePtr surface(Evaluator&, const ast::ModuleInstantiation&, const Arguments& ar
 
 NodePtr translate(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                   const ContextPtr& ctx) {
-  Args a(args, {"v"});
+  Args a(ev, inst, args, {"v"}, {});
   Matrix m = identity();
   double v[3] = {0, 0, 0};
+  {
+    const Value* x = a.get("v");
+    if (!x || (!allNumbers(*x, 3) && !allNumbers(*x, 2)))
+      ev.log().warning("Unable to convert translate(" + (x ? x->toEchoString() : "undef") +
+                           ") parameter to a vec3 or vec2 of numbers",
+                       inst.loc);
+  }
   if (const Value* x = a.get("v")) {
     if (x->isVector())
       for (size_t i = 0; i < 3 && i < x->vec().size(); ++i) {
@@ -338,9 +407,16 @@ Matrix rotationZ(double a) {
 
 NodePtr rotate(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                const ContextPtr& ctx) {
-  Args a(args, {"a", "v"});
+  Args a(ev, inst, args, {"a", "v"}, {});
   Matrix m = identity();
   const Value* av = a.get("a");
+  {
+    double d;
+    if (!av || !(av->isVector() || av->getDouble(d)))
+      ev.log().warning(
+          "Problem converting rotate(a=" + (av ? av->toEchoString() : "undef") + ") parameter",
+          inst.loc);
+  }
   if (av && av->isVector()) {
     double r[3] = {0, 0, 0};
     for (size_t i = 0; i < 3 && i < av->vec().size(); ++i) {
@@ -372,8 +448,16 @@ NodePtr rotate(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
 
 NodePtr scale(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
               const ContextPtr& ctx) {
-  Args a(args, {"v"});
+  Args a(ev, inst, args, {"v"}, {});
   double s[3] = {1, 1, 1};
+  {
+    const Value* v = a.get("v");
+    double d;
+    if (!v || !(v->getDouble(d) || allNumbers(*v, 3) || allNumbers(*v, 2)))
+      ev.log().warning("Unable to convert scale(" + (v ? v->toEchoString() : "undef") +
+                           ") parameter to a number, a vec3 or vec2 of numbers or a number",
+                       inst.loc);
+  }
   if (const Value* v = a.get("v")) {
     double d;
     if (v->getDouble(d))
@@ -389,10 +473,16 @@ NodePtr scale(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
 
 NodePtr mirror(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                const ContextPtr& ctx) {
-  Args a(args, {"v"});
-  double v[3] = {1, 0, 0};
+  Args a(ev, inst, args, {"v"}, {});
+  double v[3] = {0, 0, 0};
+  {
+    const Value* x = a.get("v");
+    if (!x || (!allNumbers(*x, 3) && !allNumbers(*x, 2)))
+      ev.log().warning("Unable to convert mirror(" + (x ? x->toEchoString() : "undef") +
+                           ") parameter to a vec3 or vec2 of numbers",
+                       inst.loc);
+  }
   if (const Value* x = a.get("v")) {
-    v[0] = v[1] = v[2] = 0;
     if (x->isVector())
       for (size_t i = 0; i < 3 && i < x->vec().size(); ++i) {
         double d;
@@ -412,7 +502,7 @@ NodePtr mirror(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
 
 NodePtr multmatrix(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                    const ContextPtr& ctx) {
-  Args a(args, {"m"});
+  Args a(ev, inst, args, {"m"}, {});
   Matrix m = identity();
   if (const Value* v = a.get("m")) {
     if (v->isVector())
@@ -430,7 +520,7 @@ NodePtr multmatrix(Evaluator& ev, const ast::ModuleInstantiation& inst, const Ar
 
 NodePtr resize(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                const ContextPtr& ctx) {
-  Args a(args, {"newsize", "auto", "convexity"});
+  Args a(ev, inst, args, {"newsize", "auto", "convexity"}, {});
   double s[3] = {0, 0, 0};
   if (const Value* v = a.get("newsize")) {
     double d;
@@ -459,7 +549,7 @@ NodePtr color(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
 
 NodePtr offset(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                const ContextPtr& ctx) {
-  Args a(args, {"r"});
+  Args a(ev, inst, args, {"r"}, {"delta", "chamfer"});
   auto n = node("offset");
   if (a.has("r") || !a.has("delta")) {
     n->params.emplace_back("r", Param::makeNumber(a.number("r", 1)));
@@ -480,7 +570,7 @@ NodePtr plain(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
 template <const char* Name, int DefaultConvexity>
 NodePtr withConvexity(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                       const ContextPtr& ctx) {
-  Args a(args, {"convexity"});
+  Args a(ev, inst, args, {"convexity"}, {});
   auto n = node(Name);
   n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", DefaultConvexity)));
   return withChildren(n, ev, inst, ctx);
@@ -496,7 +586,8 @@ constexpr char kRender[] = "render";
 
 NodePtr linearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                       const ContextPtr& ctx) {
-  Args a(args, {"height"});
+  Args a(ev, inst, args, {"height"},
+         {"file", "layer", "origin", "scale", "center", "twist", "slices", "convexity"});
   auto n = node("linear_extrude");
   if (const Value* f = a.get("file")) n->params.emplace_back("file", toParam(*f));
   n->params.emplace_back("height", Param::makeNumber(a.number("height", 100)));
@@ -521,7 +612,7 @@ NodePtr linearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const
 
 NodePtr rotateExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                       const ContextPtr& ctx) {
-  Args a(args, {"angle"});
+  Args a(ev, inst, args, {"angle"}, {"file", "layer", "origin", "scale", "convexity"});
   auto n = node("rotate_extrude");
   n->params.emplace_back("angle", Param::makeNumber(a.number("angle", 360)));
   n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 2)));
@@ -549,7 +640,7 @@ NodePtr dxfRotateExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, co
 
 NodePtr projection(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                    const ContextPtr& ctx) {
-  Args a(args, {"cut"});
+  Args a(ev, inst, args, {"cut"}, {"convexity"});
   auto n = node("projection");
   n->params.emplace_back("cut", Param::makeBool(a.boolean("cut", false)));
   n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 0)));
@@ -711,9 +802,29 @@ const std::map<std::string, unsigned>& colorTable() {
   return table;
 }
 
+bool parseHexColor(const std::string& s, double* rgba) {
+  if (s.empty() || s[0] != '#') return false;
+  std::string h = s.substr(1);
+  for (char c : h)
+    if (!std::isxdigit(static_cast<unsigned char>(c))) return false;
+  auto hex = [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) ? c - '0' : (c | 32) - 'a' + 10;
+  };
+  if (h.size() == 3 || h.size() == 4) {
+    for (size_t i = 0; i < h.size(); ++i) rgba[i] = hex(h[i]) * 17 / 255.0;
+    return true;
+  }
+  if (h.size() == 6 || h.size() == 8) {
+    for (size_t i = 0; i < h.size() / 2; ++i)
+      rgba[i] = (hex(h[2 * i]) * 16 + hex(h[2 * i + 1])) / 255.0;
+    return true;
+  }
+  return false;
+}
+
 NodePtr color(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
               const ContextPtr& ctx) {
-  Args a(args, {"c", "alpha"});
+  Args a(ev, inst, args, {"c", "alpha"}, {});
   double rgba[4] = {-1, -1, -1, 1};
   if (const Value* c = a.get("c")) {
     if (c->isVector()) {
@@ -725,12 +836,15 @@ NodePtr color(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
       std::string name;
       for (char ch : c->str()) name += char(std::tolower(static_cast<unsigned char>(ch)));
       auto it = colorTable().find(name);
-      if (it != colorTable().end()) {
+      if (parseHexColor(name, rgba)) {
+        // "#rgb", "#rgba", "#rrggbb", "#rrggbbaa"
+      } else if (it != colorTable().end()) {
         rgba[0] = double((it->second >> 16) & 0xFF) / 255.0;
         rgba[1] = double((it->second >> 8) & 0xFF) / 255.0;
         rgba[2] = double(it->second & 0xFF) / 255.0;
       } else {
         ev.log().warning("Unable to parse color \"" + c->str() + "\"", inst.loc);
+        ev.log().message(Severity::Plain, "Please see https://en.wikipedia.org/wiki/Web_colors");
       }
     }
   }

@@ -144,7 +144,7 @@ ContextPtr Evaluator::makeFileContext(const ast::Scope& scope, const ConstContex
 }
 
 Value Evaluator::lookupVariable(Sym s, const Context& c, const ast::Location& loc, bool silent) {
-  if (isDollar(s)) {
+  if (isDollar(s) && s != symChildren) {
     for (size_t i = dynamic_.size(); i-- > 0;)
       if (const Value* v = dynamic_[i]->find(s)) return *v;
   } else {

@@ -183,7 +183,6 @@ void evaluateProgram(Job& job) {
       if (libraries.count(path)) continue;
       libraries[path] = nullptr;
       ast::ParseResult lib = ast::parseFile(path, libraryPath);
-      log.setFileDirectory(path, absoluteDir(path));
       for (const auto& m : lib.messages) log.message(Severity::Plain, m.text);
       if (!lib.file) continue;
       reportReassignments(*lib.file, log, options.file, 0);
