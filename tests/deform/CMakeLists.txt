@@ -11,6 +11,12 @@ target_link_libraries(deform_mesh_tests PRIVATE scad_deform GTest::gtest_main)
 target_compile_definitions(deform_mesh_tests PRIVATE
   SCADFORM_SHARED_DIR="${SCADFORM_SHARED_DIR}")
 gtest_discover_tests(deform_mesh_tests DISCOVERY_TIMEOUT 60)
+if(TARGET scadform)
+  add_test(NAME deform_tetra_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tetra_cli.sh $<TARGET_FILE:scadform>
+            ${SCADFORM_SHARED_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(deform_tetra_cli PROPERTIES TIMEOUT 300)
+endif()
 
 # --- weights engineer: operators, weights, BBW, LBS, file formats (test_op_*, test_weights*,
 # test_bbw*, test_lbs*, test_formats*), and the weights/deform CLI script.
