@@ -152,7 +152,7 @@ PolyMesh meshOf(Evaluator& ev, const Geometry& g);
 int fragmentsFromR(double r, double fn, double fs, double fa);
 /// Fragment counts above this are clamped (with a warning) so a typo like $fn=1e9 can neither
 /// hang nor exhaust memory.
-constexpr int kMaxFragments = 100000;
+constexpr int kMaxFragments = 10000;
 /// Degree trigonometry exact at multiples of 30 and 45 degrees, as OpenSCAD's sin_degrees.
 double sinDeg(double deg);
 double cosDeg(double deg);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace csg {
 
@@ -200,6 +201,26 @@ bool tooBig(const std::string& what, double vertices, const Warn& warn) {
 }
 }  // namespace
 
+int cappedFragments(const scad::Node& node, double r, const Warn& warn) {
+  double fn, fs, fa;
+  fragmentParams(node, &fn, &fs, &fa);
+  int n = fragmentsFromR(r, fn, fs, fa);
+  if (n < kMaxFragments || !(r >= kGridFine)) return n;
+  std::ostringstream why;
+  if (fn > 0) {
+    why << "$fn = " << fn;
+  } else {
+    double raw = std::ceil(
+        std::max(std::min(360.0 / std::max(fa, 0.01), r * 2 * kPi / std::max(fs, 0.01)), 5.0));
+    if (raw <= kMaxFragments) return n;
+    why << "$fa = " << fa << ", $fs = " << fs << " with r = " << r;
+  }
+  if (fn > 0 && fn <= kMaxFragments) return n;
+  warn("WARNING: " + why.str() + " asks for more than " + std::to_string(kMaxFragments) +
+       " fragments; capped at " + std::to_string(kMaxFragments) + locationSuffix(node));
+  return n;
+}
+
 bool makeCube(const scad::Node& node, PolyMesh* out) {
   Vec3 size{1, 1, 1};
   vec3Param(node.param("size"), &size);
@@ -233,9 +254,7 @@ bool makeSphere(const scad::Node& node, const Warn& warn, PolyMesh* out, bool* f
   *failed = false;
   double r = paramNumber(node, "r", 1);
   if (!(r > 0) || !std::isfinite(r)) return false;
-  double fn, fs, fa;
-  fragmentParams(node, &fn, &fs, &fa);
-  int fragments = fragmentsFromR(r, fn, fs, fa);
+  int fragments = cappedFragments(node, r, warn);
   int rings = (fragments + 1) / 2;
   if (tooBig("sphere()", double(rings) * fragments, warn)) {
     *failed = true;
@@ -272,9 +291,7 @@ bool makeCylinder(const scad::Node& node, const Warn& warn, PolyMesh* out, bool*
       !std::isfinite(r2) || (r1 <= 0 && r2 <= 0)) {
     return false;
   }
-  double fn, fs, fa;
-  fragmentParams(node, &fn, &fs, &fa);
-  int n = fragmentsFromR(std::max(r1, r2), fn, fs, fa);
+  int n = cappedFragments(node, std::max(r1, r2), warn);
   if (tooBig("cylinder()", 2.0 * n, warn)) {
     *failed = true;
     return false;

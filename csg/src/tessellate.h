@@ -23,6 +23,9 @@ bool makePolyhedron(const scad::Node& node, const Warn& warn, PolyMesh* out);
 /// " in file NAME, line N" for a node with a location, as openscad suffixes warnings.
 std::string locationSuffix(const scad::Node& node);
 
+/// fragmentsFromR for a node's $fn/$fa/$fs, warning when the count hits kMaxFragments.
+int cappedFragments(const scad::Node& node, double r, const Warn& warn);
+
 double determinant3(const Mat4& m);
 
 /// Triangulates one planar polygon (indices into `poly`), keeping its orientation.

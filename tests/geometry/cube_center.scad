@@ -1,0 +1,3 @@
+// cube center
+// compare: counts
+cube([2, 3, 4], center = true);

@@ -1,0 +1,3 @@
+// cube default
+// compare: counts
+cube();

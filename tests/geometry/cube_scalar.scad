@@ -1,0 +1,3 @@
+// cube scalar
+// compare: counts
+cube(5);

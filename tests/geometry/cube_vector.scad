@@ -1,0 +1,3 @@
+// cube vector
+// compare: counts
+cube([1, 2, 3]);

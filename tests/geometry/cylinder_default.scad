@@ -1,0 +1,3 @@
+// cylinder default
+// compare: counts
+cylinder();

@@ -1,0 +1,2 @@
+// empty cube zero
+cube(0);

@@ -1,0 +1,2 @@
+// empty difference
+difference() { cube(1); cube(1); }

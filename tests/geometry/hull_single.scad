@@ -1,0 +1,2 @@
+// hull single
+hull() cube([1, 2, 3]);

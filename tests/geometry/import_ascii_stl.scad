@@ -1,0 +1,2 @@
+// import ascii stl
+import("data/wedge_ascii.stl");

@@ -1,0 +1,2 @@
+// import binary stl
+import("data/wedge_binary.stl");

@@ -1,0 +1,3 @@
+// import off
+// compare: counts
+import("data/tetra.off");

@@ -1,0 +1,3 @@
+// import quads off
+// compare: counts
+import("data/box.off");

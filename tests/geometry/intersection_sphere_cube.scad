@@ -1,0 +1,2 @@
+// intersection sphere cube
+intersection() { cube(3, center = true); sphere(2, $fn = 20); }

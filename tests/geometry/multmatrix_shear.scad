@@ -1,0 +1,3 @@
+// multmatrix shear
+// compare: counts
+multmatrix([[1, 0.5, 0, 0], [0, 1, 0.3, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) cube(2);

@@ -1,0 +1,3 @@
+// resize exact
+// compare: counts
+resize([2, 3, 4]) sphere(1, $fn = 12);

@@ -1,0 +1,3 @@
+// resize partial auto
+// compare: counts
+resize([2, 4, 0], auto = [true, true, false]) cube([1, 1, 5]);

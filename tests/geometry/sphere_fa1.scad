@@ -1,0 +1,3 @@
+// sphere fa1
+// compare: counts
+sphere(r = 100, $fa = 1, $fs = 5);

@@ -1,0 +1,3 @@
+// sphere fn100
+// compare: counts
+sphere(1, $fn = 100);

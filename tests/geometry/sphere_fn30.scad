@@ -1,0 +1,3 @@
+// sphere fn30
+// compare: counts
+sphere(2, $fn = 30);

@@ -1,0 +1,3 @@
+// sphere r10
+// compare: counts
+sphere(10);
