@@ -65,7 +65,8 @@ class Value {
 
   bool toBool() const;  // OpenSCAD truthiness: false for 0, "", [], undef, false, nan? (as 2021.01)
   double toDouble() const { return num_; }  // only meaningful for Number and Bool
-  /// True and sets `out` when this is a finite or infinite number (not bool).
+  /// True and sets `out` when this is a number (finite, infinite or nan; not a bool), as
+  /// openscad's getDouble.
   bool getDouble(double& out) const;
   const std::string& str() const;  // precondition: isString()
   const ValueList& vec() const;    // precondition: isVector()

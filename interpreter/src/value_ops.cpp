@@ -131,48 +131,43 @@ Value divideVector(const ValueList& v, double s, bool scalarLeft) {
 
 // --- vector multiplication ----------------------------------------------------------------------
 
-bool checkVectorNumbers(const ValueList& v, std::string& error) {
-  for (size_t i = 0; i < v.size(); ++i) {
-    if (!v[i].isNumber()) {
-      error = "Vector must contain only numbers. Problem at index " + std::to_string(i);
-      return false;
-    }
-  }
-  return true;
+std::string vectorEntryError(size_t i) {
+  return "Vector must contain only numbers. Problem at index " + std::to_string(i);
+}
+std::string matrixShapeError(size_t i) {
+  return "Matrix must be rectangular. Problem at row " + std::to_string(i);
+}
+std::string matrixEntryError(size_t i, size_t j) {
+  return "Matrix must contain only numbers. Problem at row " + std::to_string(i) + ", col " +
+         std::to_string(j);
 }
 
-bool checkMatrix(const ValueList& m, size_t columns, std::string& error) {
-  for (size_t i = 0; i < m.size(); ++i) {
-    if (!m[i].isVector() || m[i].vec().size() != columns) {
-      error = "Matrix must be rectangular. Problem at row " + std::to_string(i);
-      return false;
-    }
-    const ValueList& row = m[i].vec();
-    for (size_t j = 0; j < row.size(); ++j) {
-      if (!row[j].isNumber()) {
-        error = "Matrix must contain only numbers. Problem at row " + std::to_string(i) + ", col " +
-                std::to_string(j);
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
-// vector * matrix, once the sizes are known to agree. openscad reports a failure here once
-// without a location before its caller reports it again with one; we do the same.
+// vector * matrix, once the sizes are known to agree. openscad walks the matrix column by
+// column (checking each row's shape on the first column, then the vector's entry, then the
+// matrix's), which decides which problem it reports; with no columns nothing is checked.
+// It reports a failure once without a location before its caller reports it again with one;
+// we do the same.
 bool vectorTimesMatrix(const ValueList& v, const ValueList& m, ValueList& out, std::string& error,
                        Log& log) {
   size_t columns = m[0].vec().size();
-  if (!checkVectorNumbers(v, error) || !checkMatrix(m, columns, error)) {
-    log.warning(error);
-    return false;
-  }
   out.clear();
   out.reserve(columns);
   for (size_t j = 0; j < columns; ++j) {
     double sum = 0;
-    for (size_t i = 0; i < v.size(); ++i) sum += v[i].toDouble() * m[i].vec()[j].toDouble();
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (j == 0 && (!m[i].isVector() || m[i].vec().size() != columns)) {
+        error = matrixShapeError(i);
+      } else if (!v[i].isNumber()) {
+        error = vectorEntryError(i);
+      } else if (!m[i].vec()[j].isNumber()) {
+        error = matrixEntryError(i, j);
+      } else {
+        sum += v[i].toDouble() * m[i].vec()[j].toDouble();
+        continue;
+      }
+      log.warning(error);
+      return false;
+    }
     out.push_back(Value(sum));
   }
   return true;
@@ -225,16 +220,27 @@ Value multiplyVectors(const ValueList& a, const ValueList& b, Log& log, const as
                   loc);
       return Value();
     }
-    if (!checkMatrix(a, columns, error) || !checkVectorNumbers(b, error)) {
-      log.warning(error, loc);
-      return Value();
-    }
+    // Row by row: the row's shape, then for each column the matrix entry and the vector's.
     ValueList out;
     out.reserve(a.size());
-    for (const Value& rowValue : a) {
-      const ValueList& row = rowValue.vec();
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (!a[i].isVector() || a[i].vec().size() != columns) {
+        log.warning(matrixShapeError(i), loc);
+        return Value();
+      }
+      const ValueList& row = a[i].vec();
       double sum = 0;
-      for (size_t j = 0; j < columns; ++j) sum += row[j].toDouble() * b[j].toDouble();
+      for (size_t j = 0; j < columns; ++j) {
+        if (!row[j].isNumber()) {
+          log.warning(matrixEntryError(i, j), loc);
+          return Value();
+        }
+        if (!b[j].isNumber()) {
+          log.warning(vectorEntryError(j), loc);
+          return Value();
+        }
+        sum += row[j].toDouble() * b[j].toDouble();
+      }
       out.push_back(Value(sum));
     }
     return Value(std::move(out));
