@@ -9,8 +9,7 @@ BOX="-30 -5 -5 30 5 5"
 read -r ax ay <<<"$(pixel $BOX -27 -3 5)"
 read -r bx by <<<"$(pixel $BOX 27 -3 5)"
 read -r cx cy <<<"$(pixel $BOX 27 3 5)"
-read -r hx hy <<<"$(pixel $BOX -30 -5 5)"
-ty=$(awk -v y="$hy" 'BEGIN { print y - 80 }')
+ty=$(awk -v y="$ay" 'BEGIN { print y - 80 }')
 
 cat >"$WORK/s.txt" <<SCRIPT
 wait
@@ -25,14 +24,14 @@ mode manipulate
 wait
 save-mesh $WORK/rest.obj
 save-weights $WORK/w.dmat
-drag $hx $hy $hx $ty
+drag $ax $ay $ax $ty
 save-mesh $WORK/moved.obj
 save-pose $WORK/pose.txt
 quit
 SCRIPT
 run_view "$HERE/bar.scad" --script "$WORK/s.txt" || fail "viewer exited with $?"
 
-read -r n _ <"$WORK/h.txt"
+n=$(awk "{ print \$1; exit }" "$WORK/h.txt")
 [ "$n" = 3 ] || fail "expected 3 handles, the saved file has $n"
 
 # dmat: "cols rows", then the values column by column.
@@ -47,10 +46,16 @@ awk 'NR == 1 { cols = $1; rows = $2; next }
          print "row " r " sums to " sum[r]; exit 1 }
      }' "$WORK/w.dmat" || fail "weights are not bounded partitions of unity"
 
-# Vertices next to the dragged handle (-30,-5,5) moved up; vertices at the far end stayed.
-paste -d' ' <(grep '^v ' "$WORK/rest.obj") <(grep '^v ' "$WORK/moved.obj") | awk '
+# The first click made handle 0 on the top face near (-27,-3,5), snapped to a mesh vertex.
+read -r hx hy hz <<<"$(awk '{ print $3, $4, $5 }' "$WORK/h.txt")"
+awk -v x="$hx" -v y="$hy" -v z="$hz" 'BEGIN {
+  exit !((x + 27)^2 + (y + 3)^2 + (z - 5)^2 < 4 && z > 4.999) }' ||
+  fail "handle 0 is at ($hx, $hy, $hz), not on the top face where the first click was"
+
+# The vertex at the dragged handle moved up; vertices at the far end stayed.
+paste -d' ' <(grep '^v ' "$WORK/rest.obj") <(grep '^v ' "$WORK/moved.obj") | awk -v hx="$hx" -v hy="$hy" -v hz="$hz" '
   { dx = $6 - $2; dy = $7 - $3; dz = $8 - $4; d = sqrt(dx*dx + dy*dy + dz*dz);
-    near = sqrt(($2 + 30)^2 + ($3 + 5)^2 + ($4 - 5)^2);
+    near = sqrt(($2 - hx)^2 + ($3 - hy)^2 + ($4 - hz)^2);
     if (near < 1e-6) { hit = 1; up = dy }
     if ($2 > 29.9) { far++; if (d > maxfar) maxfar = d } }
   END {

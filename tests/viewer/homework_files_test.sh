@@ -17,8 +17,8 @@ a=$(grep -c '^v ' "$WORK/voxel.obj"); b=$(grep -c '^v ' "$WORK/voxel_cli.obj")
 printf 'wait\nsave-handles %s\nsave-mesh %s\nquit\n' "$WORK/h.txt" "$WORK/frame.obj" >"$WORK/f.txt"
 run_view "$DATA/frame.stl" --handles "$DATA/frame_handles.txt" --script "$WORK/f.txt" ||
   fail "frame load failed"
-read -r want _ <"$DATA/frame_handles.txt"
-read -r got _ <"$WORK/h.txt"
+want=$(awk "{ print \$1; exit }" "$DATA/frame_handles.txt")
+got=$(awk "{ print \$1; exit }" "$WORK/h.txt")
 [ "$want" = "$got" ] || fail "handles: file has $want positions, viewer saved $got"
 [ "$(grep -c '^v ' "$WORK/frame.obj")" -gt 0 ] || fail "frame surface is empty"
 

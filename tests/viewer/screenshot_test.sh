@@ -14,7 +14,7 @@ screenshot $WORK/plain.png
 handle-add -30 -5 5
 handle-add 30 5 5
 handle-add 0 5 5
-method linear
+method nearest
 mode manipulate
 wait
 select-handle 0
@@ -31,6 +31,6 @@ awk -v b="$blue" -v r="$red" 'BEGIN { exit !(b < 0.005 && r < 0.005) }' ||
   fail "plain screenshot already has heat-map colors (blue $blue, red $red)"
 
 read -r w h covered blue red green <<<"$("$STATS" "$WORK/heat.png" $PANEL)"
-awk -v b="$blue" -v r="$red" 'BEGIN { exit !(b > 0.01 && r > 0.002) }' ||
+awk -v b="$blue" -v r="$red" 'BEGIN { exit !(b > 0.01 && r > 0.01) }' ||
   fail "heat map lacks the colormap's colors (blue $blue, red $red, green $green)"
 echo "screenshots: plain covers $covered; heat map blue $blue red $red green $green"

@@ -59,10 +59,28 @@ bool loadScad(const std::string& path, const std::vector<std::string>& defines,
   return true;
 }
 
+/// TetGen switches with a volume bound giving about kTargetTets tets over the bounding box.
+std::string refinedSwitches(const Eigen::MatrixXd& V) {
+  const Eigen::Vector3d extent = V.colwise().maxCoeff() - V.colwise().minCoeff();
+  const double volume = std::max(extent.prod(), 1e-12);
+  std::ostringstream s;
+  s << "pq1.414a" << volume / kTargetTets;
+  return s.str();
+}
+
+deform::HandleGeometry geometryOf(const deform::Handles& h) {
+  deform::HandleGeometry g;
+  g.P = h.C;
+  g.B = h.BE;
+  if (g.B.cols() != 2) g.B.resize(0, 2);
+  return g;
+}
+
 }  // namespace
 
-bool loadModel(const std::string& path, const std::vector<std::string>& defines, Model& model,
-               std::vector<ConsoleLine>& console, std::string& error) {
+bool loadModel(const std::string& path, const std::vector<std::string>& defines,
+               const deform::Handles& handles, Model& model, std::vector<ConsoleLine>& console,
+               std::string& error) {
   const auto start = std::chrono::steady_clock::now();
   Model result;
   result.source = path;
@@ -72,8 +90,10 @@ bool loadModel(const std::string& path, const std::vector<std::string>& defines,
     deform::HandleVertices hv;
     int surfaceVertices = 0;
     std::vector<std::string> notes;
-    if (!deform::tetrahedralizeSurface(surface, deform::HandleGeometry(), deform::TetgenOptions(),
-                                       result.tets, hv, surfaceVertices, notes, error)) {
+    deform::TetgenOptions opt;
+    opt.switches = refinedSwitches(surface.V);
+    if (!deform::tetrahedralizeSurface(surface, geometryOf(handles), opt, result.tets, hv,
+                                       surfaceVertices, notes, error)) {
       error = path + ": " + error;
       return false;
     }
@@ -81,6 +101,12 @@ bool loadModel(const std::string& path, const std::vector<std::string>& defines,
   } else {
     deform::InputSpec in;
     in.path = path;
+    in.handles = geometryOf(handles);
+    if (endsWith(path, ".stl") || endsWith(path, ".off") || endsWith(path, ".obj")) {
+      deform::TriSurface surface;
+      if (!deform::readSurface(path, surface, error)) return false;
+      in.tetgen.switches = refinedSwitches(surface.V);
+    }
     deform::LoadedInput loaded;
     if (!deform::loadTetMeshInput(in, loaded, error)) return false;
     for (const std::string& n : loaded.notes) console.push_back({ConsoleLine::Kind::Info, n});

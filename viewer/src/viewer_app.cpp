@@ -194,28 +194,31 @@ void App::requestLoad(const std::string& path, bool keepHandles) {
       defines.push_back(
           p.name + "=" +
           (p.isBool ? std::string(p.value ? "true" : "false") : std::to_string(p.value)));
-  if (!keepHandles) parameters_.clear();
-  worker_->submit("Loading " + path, [this, path, defines, keepHandles]() -> Worker::Completion {
-    auto m = std::make_shared<Model>();
-    auto console = std::make_shared<std::vector<ConsoleLine>>();
-    std::string error;
-    const bool ok = loadModel(path, defines, *m, *console, error);
-    return [this, ok, m, console, error, path, keepHandles]() {
-      if (!ok) {
-        for (auto& l : *console) log(l.kind, l.text);
-        log(ConsoleLine::Kind::Error, error);
-        if (!options_.scriptPath.empty()) exitCode_ = 1;
-        return;
-      }
-      if (!keepHandles) {
-        handles_ = HandleSet();
-        selected_ = -1;
-        if (endsWith(path, ".scad")) parameters_ = scanParameters(path);
-      }
-      watchedTime_ = fileTime(path);
-      applyModel(std::move(*m), std::move(*console));
-    };
-  });
+  if (!keepHandles && path != model_.source) parameters_.clear();
+  const deform::Handles handles = keepHandles ? handles_.h : deform::Handles();
+  worker_->submit("Loading " + path,
+                  [this, path, defines, keepHandles, handles]() -> Worker::Completion {
+                    auto m = std::make_shared<Model>();
+                    auto console = std::make_shared<std::vector<ConsoleLine>>();
+                    std::string error;
+                    const bool ok = loadModel(path, defines, handles, *m, *console, error);
+                    return [this, ok, m, console, error, path, keepHandles]() {
+                      if (!ok) {
+                        for (auto& l : *console) log(l.kind, l.text);
+                        log(ConsoleLine::Kind::Error, error);
+                        if (!options_.scriptPath.empty()) exitCode_ = 1;
+                        return;
+                      }
+                      if (!keepHandles) {
+                        handles_ = HandleSet();
+                        selected_ = -1;
+                      }
+                      if (endsWith(path, ".scad") && (parameters_.empty() || path != model_.source))
+                        parameters_ = scanParameters(path);
+                      watchedTime_ = fileTime(path);
+                      applyModel(std::move(*m), std::move(*console));
+                    };
+                  });
 }
 
 void App::applyModel(Model m, std::vector<ConsoleLine> console) {
@@ -255,7 +258,9 @@ bool App::loadHandlesFile(const std::string& path, std::string& error) {
   pose_.assign(handles_.count(), identityAffine());
   selected_ = handles_.count() > 0 ? 0 : -1;
   invalidateWeights();
-  if (manipulate_) requestWeights();
+  // Mesh the model again with the handles inserted as vertices (surfaces and .scad files; voxel
+  // and tet-mesh inputs snap them to their nearest vertices instead).
+  if (!model_.source.empty()) requestLoad(model_.source, true);
   return true;
 }
 
@@ -948,13 +953,17 @@ int App::run() {
     }
     for (std::string l; std::getline(f, l);) script_.push_back(l);
   }
+  if (!options_.handlesPath.empty()) {
+    std::snprintf(handlesPath_, sizeof handlesPath_, "%s", options_.handlesPath.c_str());
+    if (!loadHandlesFile(options_.handlesPath, error)) {
+      std::cerr << error << '\n';
+      return 2;
+    }
+  }
   if (!options_.input.empty()) {
     std::snprintf(loadPath_, sizeof loadPath_, "%s", options_.input.c_str());
-    requestLoad(options_.input, false);
+    requestLoad(options_.input, true);
   }
-  bool handlesPending = !options_.handlesPath.empty();
-  if (handlesPending)
-    std::snprintf(handlesPath_, sizeof handlesPath_, "%s", options_.handlesPath.c_str());
 
   const bool scripted = !options_.scriptPath.empty() || !options_.screenshotPath.empty();
   while (!glfwWindowShouldClose(window_)) {
@@ -964,16 +973,6 @@ int App::run() {
       glfwWaitEventsTimeout(worker_->busy() ? 0.05 : 0.5);
     worker_->poll();
     if (exitCode_ != 0 && scripted) break;
-    if (handlesPending && !worker_->busy()) {
-      handlesPending = false;
-      if (!loadHandlesFile(options_.handlesPath, error)) {
-        log(ConsoleLine::Kind::Error, error);
-        if (scripted) {
-          exitCode_ = 2;
-          break;
-        }
-      }
-    }
     // Automatic reload of a .scad file that changed on disk.
     const double now = glfwGetTime();
     if (endsWith(model_.source, ".scad") && now - lastWatch_ > 0.5) {
@@ -990,7 +989,7 @@ int App::run() {
     // The script: one command per frame, 'wait' until the worker is idle.
     if (!options_.scriptPath.empty() && pendingScreenshot_.empty()) {
       if (scriptWaiting_ && !worker_->busy()) scriptWaiting_ = false;
-      if (!scriptWaiting_ && !handlesPending) {
+      if (!scriptWaiting_) {
         if (scriptLine_ >= script_.size()) {
           if (!worker_->busy()) break;
         } else {
@@ -1004,7 +1003,7 @@ int App::run() {
       }
     }
     if (!options_.screenshotPath.empty() && options_.scriptPath.empty() && !worker_->busy() &&
-        !handlesPending && pendingScreenshot_.empty()) {
+        pendingScreenshot_.empty()) {
       pendingScreenshot_ = options_.screenshotPath;
       options_.screenshotPath.clear();
       glfwSetWindowShouldClose(window_, 0);
