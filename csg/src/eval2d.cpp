@@ -2,6 +2,7 @@
 // extrusions, 2D booleans, hull, minkowski and transforms.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "clipper_ops.h"
 #include "twod.h"
@@ -169,6 +170,10 @@ Geometry evalSurface(Evaluator& ev, const scad::Node& node) {
   const std::string& from = node.loc.fileName();
   if (!path.empty() && path[0] != '/' && from.find('/') != std::string::npos)
     path = from.substr(0, from.find_last_of('/') + 1) + path;
+  // openscad names the file by its absolute path in messages.
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(path, ec);
+  if (!ec) path = abs.lexically_normal().string();
   PolyMesh m;
   std::string error;
   if (!surfaceFromFile(path, isTrue(node, "center"), isTrue(node, "invert"), &m, &error)) {
