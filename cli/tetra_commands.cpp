@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "deform/deform.h"
+#include "deform_input.h"
 
 namespace scadform {
 namespace {
@@ -17,10 +18,10 @@ const char* kTetraUsage =
     "usage: scadform tetra IN -o OUT.{mesh,vtk,node,ele,stl,off,obj} [--switches S]\n"
     "                      [--handles H.txt] [--voxel-split 5|6] [--voxel D] [--max-faces N]\n"
     "       scadform tetra --vertices V.txt --tets T.txt -o OUT ...\n"
-    "  IN: .stl/.off/.obj (TetGen, default switches pq1.414Y), .mesh, .node/.ele, .vtk,\n"
+    "  IN: .scad/.stl/.off/.obj (TetGen, default switches pq1.414Y), .mesh, .node/.ele, .vtk,\n"
     "      a homework voxel_info.txt\n";
 const char* kVoxelizeUsage =
-    "usage: scadform voxelize IN.{stl,off,obj} --dx D -o OUT_voxel_info.txt\n";
+    "usage: scadform voxelize IN.{scad,stl,off,obj} --dx D -o OUT_voxel_info.txt\n";
 
 int usage(const char* text, const std::string& problem) {
   std::cerr << "scadform: " << problem << "\n" << text;
@@ -121,7 +122,7 @@ int tetraCommand(int argc, char** argv) {
     return 2;
   }
   deform::LoadedInput loaded;
-  if (!deform::loadTetMeshInput(in, loaded, error)) {
+  if (!loadDeformInput(in, loaded, error)) {
     std::cerr << "scadform: " << error << "\n";
     return loaded.unreadable ? 2 : 1;
   }
@@ -167,9 +168,10 @@ int voxelizeCommand(int argc, char** argv) {
   auto t0 = std::chrono::steady_clock::now();
   deform::TriSurface S;
   std::string error;
-  if (!deform::readSurface(in, S, error)) {
+  bool unreadable = true;
+  if (!loadSurfaceInput(in, S, error, unreadable)) {
     std::cerr << "scadform: " << error << "\n";
-    return 2;
+    return unreadable ? 2 : 1;
   }
   deform::TriSurface C = deform::cleanSurface(S);
   deform::VoxelGrid G;

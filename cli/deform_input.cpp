@@ -1,0 +1,80 @@
+#include "deform_input.h"
+
+#include <cctype>
+#include <iostream>
+
+#include "csg/csg.h"
+#include "interpreter/interpreter.h"
+
+namespace scadform {
+namespace {
+
+bool isScad(const std::string& path) {
+  if (path.size() < 5) return false;
+  std::string ext = path.substr(path.size() - 5);
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".scad";
+}
+
+bool renderScad(const std::string& path, deform::TriSurface& S, std::string& error,
+                bool& unreadable) {
+  scad::RunOptions options;
+  options.file = path;
+  scad::RunResult run = scad::run(
+      options, [](scad::Severity, const std::string& line) { std::cerr << line << "\n"; });
+  if (!run.parsed || run.exitCode != 0 || !run.root) {
+    error = path + ": cannot evaluate the model (see the messages above)";
+    unreadable = true;
+    return false;
+  }
+  unreadable = false;
+  if (run.evaluationError) {
+    error = path + ": evaluation stopped with an error";
+    return false;
+  }
+  csg::RenderResult r =
+      csg::render(*run.root, [](const std::string& line) { std::cerr << line << "\n"; });
+  if (r.status != 0) {
+    error = path + ": " + (r.error.empty() ? std::string("rendering failed") : r.error);
+    return false;
+  }
+  if (r.dimension != 3 || r.mesh.triangles.empty()) {
+    error = path + ": the model is not a 3D solid" +
+            (r.dimension == 2 ? " (it is 2D)" : " (it is empty)");
+    return false;
+  }
+  S.V.resize(r.mesh.vertices.size(), 3);
+  for (size_t i = 0; i < r.mesh.vertices.size(); ++i)
+    for (int c = 0; c < 3; ++c) S.V(i, c) = r.mesh.vertices[i][c];
+  S.F.resize(r.mesh.triangles.size(), 3);
+  for (size_t f = 0; f < r.mesh.triangles.size(); ++f)
+    for (int c = 0; c < 3; ++c) S.F(f, c) = r.mesh.triangles[f][c];
+  return true;
+}
+
+}  // namespace
+
+bool loadSurfaceInput(const std::string& path, deform::TriSurface& S, std::string& error,
+                      bool& unreadable) {
+  if (isScad(path)) return renderScad(path, S, error, unreadable);
+  unreadable = true;
+  if (!deform::readSurface(path, S, error)) return false;
+  unreadable = false;
+  return true;
+}
+
+bool loadDeformInput(const deform::InputSpec& in, deform::LoadedInput& out, std::string& error) {
+  if (!isScad(in.path)) return deform::loadTetMeshInput(in, out, error);
+  deform::TriSurface S;
+  bool unreadable = true;
+  if (!renderScad(in.path, S, error, unreadable)) {
+    out = deform::LoadedInput();
+    out.unreadable = unreadable;
+    return false;
+  }
+  deform::InputSpec spec = in;
+  spec.surface = &S;
+  return deform::loadTetMeshInput(spec, out, error);
+}
+
+}  // namespace scadform

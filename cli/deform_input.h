@@ -1,0 +1,20 @@
+// Input loading for the deform subcommands (tetra, voxelize, weights, deform, view):
+// deform::loadTetMeshInput plus `.scad` input, which is rendered through the interpreter and
+// csg/ first (deform/ never sees those libraries, so this lives in the CLI).
+#pragma once
+
+#include <string>
+
+#include "deform/deform.h"
+
+namespace scadform {
+
+/// A closed surface from .stl/.off/.obj or a rendered .scad (its echo/warnings go to stderr).
+/// On failure `unreadable` tells exit code 2 (unreadable, parse error) from 1 (geometry error).
+bool loadSurfaceInput(const std::string& path, deform::TriSurface& S, std::string& error,
+                      bool& unreadable);
+
+/// deform::loadTetMeshInput, with `.scad` IN rendered first; same contract.
+bool loadDeformInput(const deform::InputSpec& in, deform::LoadedInput& out, std::string& error);
+
+}  // namespace scadform
