@@ -395,15 +395,19 @@ Value fn_search(const Arguments& a, Log& log, const ast::Location& loc) {
   }
   const Value& find = a[0].value;
   const Value& table = a[1].value;
+  // A non-number count or column counts as 0, as openscad converts it (0 returns = all).
   int64_t numReturns = 1;
-  if (a.size() > 2 && a[2].value.isNumber()) {
-    double d = a[2].value.toDouble();
+  if (a.size() > 2) {
+    double d = a[2].value.isNumber() ? a[2].value.toDouble() : 0;
     numReturns = std::isfinite(d) ? static_cast<int64_t>(d) : 0;
   }
-  uint64_t column = 0;
+  // The column is an unsigned 32-bit number in openscad: -2 is column 4294967294.
+  uint32_t column = 0;
   if (a.size() > 3 && a[3].value.isNumber()) {
     double d = a[3].value.toDouble();
-    column = (d >= 0 && d < 1.8e19) ? static_cast<uint64_t>(d) : UINT64_MAX;
+    if (std::isfinite(d) && std::fabs(d) < 9.2e18) {
+      column = static_cast<uint32_t>(static_cast<int64_t>(d));
+    }
   }
   auto full = [&](size_t count) { return numReturns > 0 && count >= uint64_t(numReturns); };
   ValueList result;
@@ -434,21 +438,26 @@ Value fn_search(const Arguments& a, Log& log, const ast::Location& loc) {
       }
       return Value(std::move(result));
     }
-    if (!table.isVector()) return Value(ValueList{});
+    // Any other table is searched as an empty list (every character is "not found").
     const ValueList& t = table.vec();
     for (const std::string& key : keys) {
-      Value keyValue(key);
       ValueList matches;
       for (size_t j = 0; j < t.size() && !full(matches.size()); ++j) {
         const Value& entry = t[j];
         if (!entry.isVector() || entry.vec().size() <= column) {
           log.warning("Invalid entry in search vector at index " + std::to_string(j) +
                           ", required number of values in the entry: " +
-                          std::to_string(column + 1) + ". Invalid entry: " + entry.toEchoString(),
+                          std::to_string(static_cast<uint32_t>(column + 1)) +
+                          ". Invalid entry: " + entry.toEchoString(),
                       loc);
           return Value(ValueList{});
         }
-        if (entry.vec()[column] == keyValue) matches.push_back(Value(double(j)));
+        // A string entry matches when its first character is the key's character.
+        const Value& cell = entry.vec()[column];
+        if (cell.isString() && !cell.str().empty() && cell.str().compare(0, key.size(), key) == 0 &&
+            utf8CharLength(static_cast<unsigned char>(cell.str()[0])) == key.size()) {
+          matches.push_back(Value(double(j)));
+        }
       }
       if (matches.empty()) log.warning("search term not found: \"" + key + "\"", loc);
       if (numReturns == 1) {
@@ -519,29 +528,31 @@ Value fn_rands(const Arguments& a, Log& log, const ast::Location& loc) {
     warnCount("rands", log, loc);
     return Value();
   }
-  double low, high, count;
-  if (!a[0].value.getDouble(low) || !a[1].value.getDouble(high) || !a[2].value.getDouble(count)) {
-    return Value();
-  }
-  double seed = 0;
-  bool seeded = a.size() == 4;
-  if (seeded && !a[3].value.getDouble(seed)) return Value();
+  // Each argument is checked in turn: a non-number gives undef silently, an infinite bound
+  // or count is reset with openscad's warnings.
   const double limit = DBL_MAX / 2;
+  double low, high, count;
+  if (!a[0].value.getDouble(low)) return Value();
   if (!std::isfinite(low)) {
     log.warning("rands() range min cannot be infinite", loc);
     log.warning("resetting to " + fixedNotation(-limit));
     low = -limit;
   }
+  if (!a[1].value.getDouble(high)) return Value();
   if (!std::isfinite(high)) {
     log.warning("rands() range max cannot be infinite", loc);
     log.warning("resetting to " + fixedNotation(limit));
     high = limit;
   }
+  if (!a[2].value.getDouble(count)) return Value();
   if (!std::isfinite(count)) {
     log.warning("rands() cannot create an infinite number of results", loc);
     log.warning("resetting number of results to 1");
     count = 1;
   }
+  double seed = 0;
+  bool seeded = a.size() == 4;
+  if (seeded && !a[3].value.getDouble(seed)) return Value();
   uint64_t n = static_cast<uint64_t>(std::min(std::fabs(count), 1e15));
   // openscad would try to allocate anything; we stop where memory would run out.
   const uint64_t maxResults = 100000000;
@@ -569,7 +580,18 @@ Value fn_version(const Arguments&, Log&, const ast::Location&) {
   return Value(ValueList{Value(2021.0), Value(1.0), Value(0.0)});
 }
 
-Value fn_version_num(const Arguments&, Log&, const ast::Location&) { return Value(20210100.0); }
+// version() ignores its arguments. version_num() is 20210100; version_num(v) turns a
+// [major, minor(, patch)] vector into major * 10000 + minor * 100 + patch (undef otherwise).
+Value fn_version_num(const Arguments& a, Log&, const ast::Location&) {
+  if (a.empty()) return Value(20210100.0);
+  const Value& v = a[0].value;
+  if (!v.isVector() || v.vec().size() < 2 || v.vec().size() > 3) return Value();
+  double parts[3] = {0, 0, 0};
+  for (size_t i = 0; i < v.vec().size(); ++i) {
+    if (!v.vec()[i].getDouble(parts[i])) return Value();
+  }
+  return Value(parts[0] * 10000 + parts[1] * 100 + parts[2]);
+}
 
 #define SCAD_IS(fname, test)                                                 \
   Value fn_##fname(const Arguments& a, Log& log, const ast::Location& loc) { \

@@ -354,3 +354,8 @@ echo(rands(0, 1, 1, -1), rands(0, 1, 1, -2), rands(0, 1, 1, 4294967296), rands(0
 echo(rands(0, 1, 1, 0/0), rands(0, 1, 2, 1e-3), rands(0, 1, 1, -7.25), rands(3, 1, 2, 3));
 echo(search([["a", 1]], [[["a", 1], 9]]), search([[3, "b"]], [[1, "a"], [3, "b"]]), search([[1]], [[1], [[1], 2]], 0));
 echo(search("c", [["x", "c"], ["c", "x"]], 0, 1), search([1, 4], [[0, 1], [4, 4]], 0, 1));
+echo(search("b", [["ab"]]), search("a", [["ab"]]), search("ab", [["ab"]], 0), search("a", [["abc", 1], ["a", 2]], 0), search("a", [[["a"]]], 0), search("a", [[1]], 0));
+echo(search("a", undef), search("ab", 5, 0), search("a", [["a"], ["a"]], "x"), search(1, [1, 1], "x"), search([1], [1, 1], "x"), search("a", [["x", "a"]], 1, "y"));
+echo(search("a", [["a"]], 1, -2.5), search("a", [["a"]], 1, -1), search(1, [[1]], 1, -1));
+echo(version_num([2021, 1, 0]), version_num([1, 2, 3]), version_num([1, 2]), version_num([1]), version_num([]), version_num([1, 2, 3, 4]), version_num([1, 2, 3], 5), version([1, 2, 3]), version(1), version_num(1));
+echo(rands(-1/0, [1], 2, 3), rands(0, 1/0, "a"), rands(0, 1, 1/0, "a"));
