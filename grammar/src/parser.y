@@ -188,9 +188,13 @@ statement
       }
   ;
 
+/* Right recursive as in openscad, so that the parser stack (see kMaxParserDepth) fills up
+ * at the same depth: `{ {` costs one state per level, and each statement of a block or module
+ * body stays on the stack until the block closes. Statements are still reduced, and so added
+ * to their scope, in source order. */
 inner_input
   : %empty
-  | inner_input statement
+  | statement inner_input
   ;
 
 assignment

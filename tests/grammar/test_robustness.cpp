@@ -25,22 +25,42 @@ struct Deep {
   std::function<std::string(int)> make;
 };
 
+// Expressions sit in an uncalled function and statements in an uninstantiated module, so
+// openscad only parses them (evaluating a 20000-deep tree is slow, and may crash it).
+std::string fn(const std::string& e) { return "function z() = " + e + ";\n"; }
+std::string mod(const std::string& s) { return "module z() {" + s + "}\n"; }
+
 const Deep kDeep[] = {
-    {"parens", [](int n) { return "x = " + repeat("(", n) + "1" + repeat(")", n) + ";\n"; }},
-    {"brackets", [](int n) { return "x = " + repeat("[", n) + "1" + repeat("]", n) + ";\n"; }},
-    {"negations", [](int n) { return "x = " + repeat("-", n) + "1;\n"; }},
-    {"sums", [](int n) { return "x = " + repeat("1+", n) + "1;\n"; }},
-    {"powers", [](int n) { return "x = " + repeat("2^", n) + "1;\n"; }},
+    {"parens", [](int n) { return fn(repeat("(", n) + "1" + repeat(")", n)); }},
+    {"brackets", [](int n) { return fn(repeat("[", n) + "1" + repeat("]", n)); }},
+    {"negations", [](int n) { return fn(repeat("-", n) + "1"); }},
+    {"sums", [](int n) { return fn(repeat("1+", n) + "1"); }},
+    {"powers", [](int n) { return fn(repeat("2^", n) + "1"); }},
+    {"ternaries", [](int n) { return fn(repeat("1 ? 2 : ", n) + "1"); }},
+    {"lets", [](int n) { return fn(repeat("let (a = 1) ", n) + "1"); }},
+    {"function_literals", [](int n) { return fn(repeat("function(x) ", n) + "1"); }},
+    {"calls", [](int n) { return fn("f" + repeat("(1)", n)); }},
+    {"nested_args",
+     [](int n) { return fn("f(" + repeat("g(1, ", n) + "1" + repeat(")", n) + ")"); }},
+    {"indexes", [](int n) { return fn("a" + repeat("[a", n) + repeat("]", n)); }},
+    {"comprehensions", [](int n) { return fn("[" + repeat("for (i = [1]) ", n) + "1]"); }},
+    {"each_parens",
+     [](int n) { return fn("[" + repeat("each (", n) + "1" + repeat(")", n) + "]"); }},
+    {"commas", [](int n) { return fn("[1" + repeat(",", n) + "]"); }},
     {"blocks", [](int n) { return repeat("{", n) + "cube();" + repeat("}", n) + "\n"; }},
-    {"children", [](int n) { return repeat("t() ", n) + "cube();\n"; }},
-    {"child_blocks", [](int n) { return repeat("t() {", n) + "cube();" + repeat("}", n) + "\n"; }},
-    {"ifs", [](int n) { return repeat("if (1) ", n) + "cube();\n"; }},
-    {"modules", [](int n) { return repeat("module m() ", n) + "cube();\n"; }},
-    {"comprehensions", [](int n) { return "x = [" + repeat("for (i = [1]) ", n) + "1];\n"; }},
-    {"lets", [](int n) { return "x = " + repeat("let (a = 1) ", n) + "1;\n"; }},
-    {"calls", [](int n) { return "x = f" + repeat("(1)", n) + ";\n"; }},
-    {"commas", [](int n) { return "x = [1" + repeat(",", n) + "];\n"; }},
+    {"statements_in_block", [](int n) { return "{" + repeat("c();", n) + "}\n"; }},
+    {"top_statements", [](int n) { return repeat(";", n) + "\n"; }},
+    {"children", [](int n) { return mod(repeat("t() ", n) + "cube();"); }},
+    {"child_blocks", [](int n) { return mod(repeat("t() {", n) + "cube();" + repeat("}", n)); }},
+    {"ifs", [](int n) { return mod(repeat("if (1) ", n) + "cube();"); }},
+    {"else_ifs", [](int n) { return mod(repeat("if (1) a(); else ", n) + "cube();"); }},
+    {"modifiers", [](int n) { return mod(repeat("!", n) + "cube();"); }},
+    {"modules", [](int n) { return repeat("module m() ", n) + ";\n"; }},
 };
+
+bool parses(const std::string& text) {
+  return ast::parseText(ast::mainFileText(text, {}), "deep.scad").file != nullptr;
+}
 
 // At 10,000 and 100,000 levels every form parses or fails with openscad's "memory exhausted"
 // (its parser stack holds 20000 states); nothing crashes.
@@ -56,22 +76,29 @@ TEST(Robustness, DeepNestingNeverCrashes) {
       }
     }
   }
-  // Parentheses do not nest nodes, so 10,000 of them are fine (as in openscad).
-  EXPECT_TRUE(ast::parseText(kDeep[0].make(10000), "deep.scad").file);
-  EXPECT_TRUE(ast::parseText(kDeep[1].make(10000), "deep.scad").file);
+  // Parentheses do not nest nodes, and a bracket costs one state: 10,000 of them are fine
+  // (as in openscad).
+  EXPECT_TRUE(parses(kDeep[0].make(10000)));
+  EXPECT_TRUE(parses(kDeep[1].make(10000)));
 }
 
-// Where nesting stops, ours stops exactly where openscad's does.
+// Where nesting stops, ours stops exactly where openscad's does: for each form we find our
+// deepest n that parses, and openscad must parse n and fail at n + 1.
 TEST(Robustness, DepthLimitMatchesOpenscad) {
   if (!haveOpenscad()) GTEST_SKIP() << "openscad not on PATH";
   TempDir dir;
   for (const auto& d : kDeep) {
-    for (int n : {10000, 19990}) {
-      std::string text = d.make(n);
-      dir.write("deep.scad", text);
-      bool theirs = runOpenscad(dir.path(), "deep.scad").find("Can't parse") == std::string::npos;
-      bool ours = ast::parseText(ast::mainFileText(text, {}), "deep.scad").file != nullptr;
-      EXPECT_EQ(ours, theirs) << d.name << " " << n;
+    if (parses(d.make(30000))) continue;  // no limit (left recursion): nothing to compare
+    int lo = 1, hi = 30000;               // parses(lo), !parses(hi)
+    while (hi - lo > 1) {
+      int mid = (lo + hi) / 2;
+      (parses(d.make(mid)) ? lo : hi) = mid;
+    }
+    for (int n : {lo, hi}) {
+      dir.write("deep.scad", d.make(n));
+      std::string out = runOpenscad(dir.path(), "deep.scad");
+      bool theirs = out.find("memory exhausted") == std::string::npos;
+      EXPECT_EQ(n == lo, theirs) << d.name << " " << n << ": " << out.substr(0, 200);
     }
   }
 }
