@@ -1,0 +1,2 @@
+use <../lib_missing.scad>
+use <bad_lib.scad>

@@ -1,0 +1,4 @@
+module m() {
+  include <inc/body.scad>
+}
+m();

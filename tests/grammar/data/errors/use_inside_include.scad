@@ -1,0 +1,2 @@
+include <inc/with_use.scad>
+m();
