@@ -13,7 +13,9 @@
 namespace scad::ast {
 
 /// A span in a source file. `file` is the path as it is to be printed in messages
-/// (openscad prints the file name relative to the main file's folder).
+/// (openscad prints the file name relative to the main file's folder); all nodes from one
+/// file share one string. Lines and columns count from 1; columns count bytes, and
+/// lastColumn is one past the last character (bison's convention).
 struct Location {
   std::shared_ptr<const std::string> file;
   int firstLine = 0, firstColumn = 0, lastLine = 0, lastColumn = 0;
@@ -51,6 +53,8 @@ enum class ExprKind {
   FunctionLiteral,  // function(params) body             -> args (parameters), operands {body}
   // List-comprehension elements; they appear only inside a Vector (or nested in each other).
   LcFor,   // for(args) body                         -> args, operands {body}
+           //   (the parser gives each LcFor one variable: `for (i = a, j = b) e` is built
+           //   as for(i = a) for(j = b) e, as openscad builds and prints it)
   LcForC,  // for(init; cond; next) body             -> args (init), args2 (next),
            //                                           operands {cond, body}
   LcIf,    // if(c) a [else b]                       -> operands {c, a} or {c, a, b}
@@ -63,7 +67,7 @@ enum class Op {
   // unary
   Not,
   Negate,
-  Plus,
+  Plus,  // never produced by the parser: openscad drops a unary plus (+"a" is "a")
   // binary
   Or,
   And,
@@ -131,7 +135,8 @@ struct ModuleDefinition {
   Location loc;
 };
 
-/// A block: `{ ... }`, a module body, or a whole file.
+/// A block: `{ ... }`, a module body, or a whole file. A bare `{ ... }` inside a scope adds
+/// its contents to that scope, as openscad does; so does `{ ... }` inside a child block.
 /// Definitions are kept in source order; a later definition of the same name wins.
 struct Scope {
   AssignmentList assignments;  // in source order, duplicates kept (the interpreter warns)
@@ -154,6 +159,17 @@ struct ParseMessage {
   enum class Severity { Warning, Error } severity;
   std::string text;  // the full line as openscad prints it, without the trailing newline
 };
+// Messages, in the order openscad prints them:
+//   WARNING: Can't open include file 'NAME'.        (the include is skipped)
+//   WARNING: Can't open library 'NAME'.             (the use is not recorded)
+//   ERROR: Parser error: Unterminated string in file F, line N     (also comment,
+//          include statement, use statement), followed by the syntax error line
+//   ERROR: Parser error: syntax error in file F, line N
+//   ERROR: Parser error: memory exhausted in file F, line N   (openscad's parser stack
+//          holds 20000 states; we stop at the same depth)
+// F is the file's path relative to the current folder (as openscad prints it), N the line
+// the lexer was on. An unknown escape such as "\q" keeps the q and drops the backslash
+// (openscad's lexer also echoes the backslash to stdout; we do not).
 
 struct ParseResult {
   std::shared_ptr<File> file;  // null on a syntax error
@@ -176,6 +192,8 @@ ParseResult parseFile(const std::string& path, const std::vector<std::string>& l
 /// file gives "Can't open input file 'PATH'!"; a syntax error appends "Can't parse file
 /// 'PATH'!" (PATH as given) after the parser's error lines, as openscad prints for the main
 /// file only (parseText/parseFile, used for `use`d libraries, do not add that line).
+/// openscad's .echo output shows an empty line after "Can't parse file ...!" and after
+/// "Can't open input file ...!"; that line is not in `messages` (the CLI prints it).
 ParseResult parseMainFile(const std::string& path,
                           const std::vector<std::string>& commandLineAssignments = {},
                           const std::vector<std::string>& libraryPath = {});
@@ -189,7 +207,9 @@ std::string mainFileText(const std::string& text,
 std::string resolveInclude(const std::string& name, const std::string& fromDir,
                            const std::vector<std::string>& libraryPath);
 
-/// The library path from the OPENSCADPATH environment variable (':'-separated).
+/// The library path from the OPENSCADPATH environment variable (':'-separated, empty parts
+/// skipped), then openscad's own folders: $HOME/.local/share/OpenSCAD/libraries and
+/// /usr/share/openscad/libraries.
 std::vector<std::string> libraryPathFromEnvironment();
 
 }  // namespace scad::ast
