@@ -1,0 +1,1 @@
+module here() echo("here");

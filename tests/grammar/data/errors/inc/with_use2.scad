@@ -1,0 +1,1 @@
+use <lib_here.scad>
