@@ -86,6 +86,11 @@ class Args {
     const Value* v = get(name);
     return v && !v->isUndef() ? v->toBool() : dflt;
   }
+  /// A flag that only a real bool sets (openscad ignores `center = "yes"`).
+  bool flag(const std::string& name) const {
+    const Value* v = get(name);
+    return v && v->isBool() && v->toBool();
+  }
 
  private:
   std::map<std::string, Value> values_;
@@ -177,12 +182,12 @@ NodePtr cube(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argument
     double d;
     if (v->getDouble(d))
       s[0] = s[1] = s[2] = d;
-    else
+    else if (allNumbers(*v, 3))
       numbers(*v, 3, s);
   }
   auto n = node("cube");
   n->params.emplace_back("size", vec({s[0], s[1], s[2]}));
-  n->params.emplace_back("center", Param::makeBool(a.boolean("center", false)));
+  n->params.emplace_back("center", Param::makeBool(a.flag("center")));
   return n;
 }
 
@@ -216,7 +221,7 @@ NodePtr cylinder(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argu
   n->params.emplace_back("h", Param::makeNumber(h));
   n->params.emplace_back("r1", Param::makeNumber(r1));
   n->params.emplace_back("r2", Param::makeNumber(r2));
-  n->params.emplace_back("center", Param::makeBool(a.boolean("center", false)));
+  n->params.emplace_back("center", Param::makeBool(a.flag("center")));
   return n;
 }
 
@@ -253,12 +258,12 @@ NodePtr square(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
     double d;
     if (v->getDouble(d))
       s[0] = s[1] = d;
-    else
+    else if (allNumbers(*v, 2))
       numbers(*v, 2, s);
   }
   auto n = node("square");
   n->params.emplace_back("size", vec({s[0], s[1]}));
-  n->params.emplace_back("center", Param::makeBool(a.boolean("center", false)));
+  n->params.emplace_back("center", Param::makeBool(a.flag("center")));
   return n;
 }
 
@@ -300,7 +305,12 @@ NodePtr text(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argument
   n->params.emplace_back("font", str("font", ""));
   n->params.emplace_back("direction", str("direction", "ltr"));
   n->params.emplace_back("language", str("language", "en"));
-  n->params.emplace_back("script", str("script", "Latn"));
+  // openscad prints the script only when it has one (given, or detected from non-empty text).
+  {
+    const Value* t = a.get("text");
+    if (a.has("script") || (t && t->isString() && !t->str().empty()))
+      n->params.emplace_back("script", str("script", "Latn"));
+  }
   n->params.emplace_back("halign", str("halign", "left"));
   n->params.emplace_back("valign", str("valign", "baseline"));
   addFragments(ev, *n);
@@ -355,7 +365,7 @@ NodePtr surface(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argum
   const Value* f = a.get("file");
   auto n = node("surface");
   n->params.emplace_back("file", Param::makeString(f && f->isString() ? f->str() : ""));
-  n->params.emplace_back("center", Param::makeBool(a.boolean("center", false)));
+  n->params.emplace_back("center", Param::makeBool(a.flag("center")));
   n->params.emplace_back("invert", Param::makeBool(a.boolean("invert", false)));
   n->params.emplace_back("timestamp", Param::makeNumber(0));
   return n;
@@ -482,12 +492,11 @@ NodePtr mirror(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
                            ") parameter to a vec3 or vec2 of numbers",
                        inst.loc);
   }
-  if (const Value* x = a.get("v")) {
-    if (x->isVector())
-      for (size_t i = 0; i < 3 && i < x->vec().size(); ++i) {
-        double d;
-        if (x->vec()[i].getDouble(d)) v[i] = d;
-      }
+  const Value* mv = a.get("v");
+  if (mv && (allNumbers(*mv, 3) || allNumbers(*mv, 2))) {
+    for (size_t i = 0; i < mv->vec().size(); ++i) mv->vec()[i].getDouble(v[i]);
+  } else {
+    v[0] = 1;  // openscad's default plane, also after the warning
   }
   Matrix m = identity();
   double len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
@@ -591,7 +600,7 @@ NodePtr linearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const
   auto n = node("linear_extrude");
   if (const Value* f = a.get("file")) n->params.emplace_back("file", toParam(*f));
   n->params.emplace_back("height", Param::makeNumber(a.number("height", 100)));
-  n->params.emplace_back("center", Param::makeBool(a.boolean("center", false)));
+  n->params.emplace_back("center", Param::makeBool(a.flag("center")));
   n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
   double twist = a.number("twist", 0);
   if (twist != 0) n->params.emplace_back("twist", Param::makeNumber(twist));
@@ -606,7 +615,8 @@ NodePtr linearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const
       numbers(*v, 2, s);
   }
   n->params.emplace_back("scale", vec({s[0], s[1]}));
-  addFragments(ev, *n);
+  // With an explicit slice count openscad prints no fragment variables.
+  if (!a.has("slices")) addFragments(ev, *n);
   return withChildren(n, ev, inst, ctx);
 }
 

@@ -1,4 +1,6 @@
 // dumpCsg: the node tree as openscad 2021.01's `.csg` export prints it.
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "interpreter/interpreter.h"
@@ -7,6 +9,22 @@
 namespace scad {
 
 namespace {
+
+// The .csg dump prints numbers as a C++ stream does (6 significant digits, "1e+09"), not
+// with the echo formatting.
+void appendDumpNumber(std::string& out, double d) {
+  if (std::isnan(d)) {
+    out += "nan";
+    return;
+  }
+  if (std::isinf(d)) {
+    out += d < 0 ? "-inf" : "inf";
+    return;
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", d);
+  out += buf;
+}
 
 void appendQuoted(std::string& out, const std::string& s) {
   out += '"';
@@ -43,7 +61,7 @@ void appendParam(std::string& out, const Param& p, bool compact) {
       out += p.boolean ? "true" : "false";
       break;
     case Param::Kind::Number:
-      out += formatNumber(p.number);
+      appendDumpNumber(out, p.number);
       break;
     case Param::Kind::String:
       appendQuoted(out, p.text);
@@ -62,8 +80,8 @@ void appendParam(std::string& out, const Param& p, bool compact) {
 void dumpNode(std::string& out, const Node& n, int depth) {
   out.append(size_t(depth), '\t');
   if (n.isRoot) out += '!';
-  if (n.isHighlight) out += '#';
   if (n.isBackground) out += '%';
+  if (n.isHighlight) out += '#';
   out += n.name;
   out += '(';
   // openscad prints resize's vectors without spaces.
@@ -101,11 +119,11 @@ std::string dumpCsg(const Node& root) {
   for (const auto& c : root.children)
     if (const Node* r = findRootModifier(*c)) {
       dumpNode(out, *r, 0);
-      return out;
+      return out + "\n";
     }
-  if (root.children.empty()) return "\n";
+  // openscad ends the export with an empty line (an empty tree is just that line).
   for (const auto& c : root.children) dumpNode(out, *c, 0);
-  return out;
+  return out + "\n";
 }
 
 }  // namespace scad

@@ -81,6 +81,80 @@ Sym Evaluator::intern(const std::string& name) {
   return s;
 }
 
+void Evaluator::markVariable(const std::string& name) {
+  if (name.empty()) return;
+  Sym s = intern(name);
+  if (variableName_.size() <= size_t(s)) variableName_.resize(size_t(s) + 1, 0);
+  variableName_[s] = 1;
+}
+
+void Evaluator::scanExpr(const ast::Expr& e) {
+  for (const auto& a : e.args) {
+    markVariable(a.name);
+    if (a.expr) scanExpr(*a.expr);
+  }
+  for (const auto& a : e.args2) {
+    markVariable(a.name);
+    if (a.expr) scanExpr(*a.expr);
+  }
+  for (const auto& o : e.operands)
+    if (o) scanExpr(*o);
+}
+
+void Evaluator::scanScope(const ast::Scope& scope) {
+  for (const auto& a : scope.assignments) {
+    markVariable(a.name);
+    if (a.expr) scanExpr(*a.expr);
+  }
+  for (const auto& f : scope.functions) {
+    Sym s = intern(f->name);
+    if (functionName_.size() <= size_t(s)) functionName_.resize(size_t(s) + 1, 0);
+    functionName_[s] = 1;
+    for (const auto& p : f->params) {
+      markVariable(p.name);
+      if (p.expr) scanExpr(*p.expr);
+    }
+    if (f->body) scanExpr(*f->body);
+  }
+  for (const auto& m : scope.modules) {
+    for (const auto& p : m->params) {
+      markVariable(p.name);
+      if (p.expr) scanExpr(*p.expr);
+    }
+    if (m->body) scanScope(*m->body);
+  }
+  for (const auto& inst : scope.children) {
+    for (const auto& a : inst->args) {
+      markVariable(a.name);
+      if (a.expr) scanExpr(*a.expr);
+    }
+    if (inst->scope) scanScope(*inst->scope);
+    if (inst->elseScope) scanScope(*inst->elseScope);
+  }
+}
+
+void Evaluator::scanNames(const ast::File& file) {
+  if (!scanned_) {
+    for (const char* n : {"$fn", "$fa", "$fs", "$t", "$preview", "$vpr", "$vpt", "$vpd", "$vpf",
+                          "PI", "$children", "$parent_modules"})
+      markVariable(n);
+  }
+  scanned_ = true;
+  scanScope(file.scope);
+}
+
+BuiltinFunction Evaluator::builtin(Sym s) {
+  if (builtinLooked_.size() <= size_t(s)) {
+    builtinLooked_.resize(names_.size() + 1, 0);
+    builtinCache_.resize(names_.size() + 1, nullptr);
+  }
+  if (!builtinLooked_[s]) {
+    builtinLooked_[s] = 1;
+    builtinCache_[s] = findBuiltinFunction(names_[s]);
+  }
+  return builtinCache_[s];
+}
+
 const ScopeTable& Evaluator::table(const ast::Scope& scope) {
   auto it = tables_.find(&scope);
   if (it != tables_.end()) return *it->second;
@@ -610,15 +684,18 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
   const ast::Expr& callee = *e.operands[0];
   if (callee.kind == ast::ExprKind::Identifier) {
     Sym s = sym(callee.text);
-    Value var = lookupVariable(s, *c, callee.loc, true);
-    if (var.isFunction()) {
-      const FunctionValue& f = var.function();
-      return callFunction(callee.text, f.literal->args, f.literal->operands[0].get(), f.closure, e,
-                          c, e.loc);
+    if (maybeVariable(s)) {
+      Value var = lookupVariable(s, *c, callee.loc, true);
+      if (var.isFunction()) {
+        const FunctionValue& f = var.function();
+        return callFunction(callee.text, f.literal->args, f.literal->operands[0].get(), f.closure,
+                            e, c, e.loc);
+      }
     }
     ConstContextPtr where;
-    if (const ast::FunctionDefinition* def = findFunction(s, *c, where))
-      return callFunction(def->name, def->params, def->body.get(), where, e, c, def->loc);
+    if (maybeFunction(s))
+      if (const ast::FunctionDefinition* def = findFunction(s, *c, where))
+        return callFunction(def->name, def->params, def->body.get(), where, e, c, def->loc);
     if (callee.text == "parent_module") return callParentModule(evalArguments(e.args, c), e.loc);
     if (callee.text == "is_undef" && e.args.size() == 1 && e.args[0].expr &&
         e.args[0].expr->kind == ast::ExprKind::Identifier) {
@@ -626,7 +703,7 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
       const ast::Expr& id = *e.args[0].expr;
       return Value(lookupVariable(sym(id.text), *c, id.loc, true).isUndef());
     }
-    if (BuiltinFunction fn = findBuiltinFunction(callee.text)) {
+    if (BuiltinFunction fn = builtin(s)) {
       Arguments args = evalArguments(e.args, c);
       return fn(args, log_, e.loc);
     }
@@ -653,10 +730,24 @@ void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
     fc.add(s, p.expr ? eval(*p.expr, defMutable) : Value(), isDollar(s));
   }
   // Resolve call arguments to parameter names, with openscad's warnings.
-  const ast::Assignment* resolvedSmall[16];
-  std::vector<std::pair<Sym, const ast::Assignment*>> resolved;
-  resolved.reserve(callArgs.size());
-  (void)resolvedSmall;
+  fc.vars.reserve(params.size() + 2);
+  // Resolved (parameter, argument) pairs; a fixed buffer for the usual small calls.
+  struct Pairs {
+    std::pair<Sym, const ast::Assignment*> small[8];
+    std::vector<std::pair<Sym, const ast::Assignment*>> big;
+    size_t n = 0;
+    std::pair<Sym, const ast::Assignment*>* begin() { return big.empty() ? small : big.data(); }
+    std::pair<Sym, const ast::Assignment*>* end() { return begin() + n; }
+    void emplace_back(Sym s, const ast::Assignment* a) {
+      if (n == 8 && big.empty()) big.assign(small, small + 8);
+      if (!big.empty()) {
+        big.emplace_back(s, a);
+      } else {
+        small[n] = {s, a};
+      }
+      ++n;
+    }
+  } resolved;
   size_t positional = 0;
   bool tooMany = false;
   for (const ast::Assignment& a : callArgs) {
@@ -817,11 +908,15 @@ void Evaluator::instantiate(const ast::ModuleInstantiation& inst, const ContextP
     }
     if (n == "if") {
       Value cond = inst.args.empty() || !inst.args[0].expr ? Value() : eval(*inst.args[0].expr, c);
+      // openscad's .csg has a group for a taken branch (even empty), nothing for a false
+      // condition without else.
       NodePtr node = makeNode("group", inst);
       if (cond.toBool()) {
         if (inst.scope) evalScope(*inst.scope, c, node->children);
       } else if (inst.elseScope) {
         evalScope(*inst.elseScope, c, node->children);
+      } else {
+        return;
       }
       out.push_back(node);
       return;
@@ -852,18 +947,15 @@ void Evaluator::instantiate(const ast::ModuleInstantiation& inst, const ContextP
       out.push_back(node);
       return;
     }
-    if (n == "echo") {
-      doEcho(inst.args, c);
+    if (n == "echo" || n == "assert") {
+      if (n == "echo")
+        doEcho(inst.args, c);
+      else
+        doAssert(inst.args, c, inst.loc, "assert");
+      // A group only when something is inside (as openscad's .csg export shows).
       NodePtr node = makeNode("group", inst);
       if (inst.scope) evalScope(*inst.scope, c, node->children);
-      out.push_back(node);
-      return;
-    }
-    if (n == "assert") {
-      doAssert(inst.args, c, inst.loc, "assert");
-      NodePtr node = makeNode("group", inst);
-      if (inst.scope) evalScope(*inst.scope, c, node->children);
-      out.push_back(node);
+      if (!node->children.empty()) out.push_back(node);
       return;
     }
     if (n == "children" || n == "child") {
@@ -960,6 +1052,10 @@ void Evaluator::instantiateChildrenStatement(const ast::ModuleInstantiation& ins
     instantiate(*scope->children[size_t(index)], cc, into);
   };
 
+  if (inst.args.empty() && inst.name == "child") {
+    one(0, out);  // child() is child(0)
+    return;
+  }
   if (inst.args.empty()) {
     NodePtr node = makeNode("group", inst);
     for (size_t i = 0; i < count; ++i) instantiate(*scope->children[i], cc, node->children);
@@ -1013,6 +1109,8 @@ void Evaluator::forLoop(const ast::AssignmentList& args, size_t index, const Con
 
 void Evaluator::instantiateFor(const ast::ModuleInstantiation& inst, const ContextPtr& c,
                                std::vector<NodePtr>& out, bool intersection) {
+  // Both forms collect every iteration's nodes directly (openscad's .csg shows no
+  // per-iteration group for intersection_for either).
   NodePtr node = makeNode(intersection ? "intersection" : "group", inst);
   if (inst.args.empty()) {
     out.push_back(node);
@@ -1020,19 +1118,7 @@ void Evaluator::instantiateFor(const ast::ModuleInstantiation& inst, const Conte
   }
   forLoop(inst.args, 0, c, inst.loc, [&](const ContextPtr& lc) {
     if (!inst.scope) return;
-    if (intersection) {
-      std::vector<NodePtr> nodes;
-      evalScope(*inst.scope, lc, nodes);
-      if (nodes.size() == 1) {
-        node->children.push_back(nodes[0]);
-      } else {
-        auto g = makeNode("group", inst);
-        g->children = std::move(nodes);
-        node->children.push_back(g);
-      }
-    } else {
-      evalScope(*inst.scope, lc, node->children);
-    }
+    evalScope(*inst.scope, lc, node->children);
   });
   out.push_back(node);
 }

@@ -50,6 +50,52 @@ struct EvalError {
 
 class Evaluator;
 
+/// An open-addressing map from AST string addresses to symbols: the hottest lookup of the
+/// evaluator, cheaper than std::unordered_map's node chains.
+class SymbolCache {
+ public:
+  SymbolCache() : keys_(1024, nullptr), values_(1024, 0) {}
+  /// The symbol cached for `key`, or -1.
+  Sym find(const std::string* key) const {
+    size_t mask = keys_.size() - 1;
+    for (size_t i = hash(key) & mask;; i = (i + 1) & mask) {
+      if (keys_[i] == key) return values_[i];
+      if (!keys_[i]) return -1;
+    }
+  }
+  void insert(const std::string* key, Sym value) {
+    if ((count_ + 1) * 2 > keys_.size()) grow();
+    size_t mask = keys_.size() - 1;
+    size_t i = hash(key) & mask;
+    while (keys_[i] && keys_[i] != key) i = (i + 1) & mask;
+    if (!keys_[i]) ++count_;
+    keys_[i] = key;
+    values_[i] = value;
+  }
+
+ private:
+  static size_t hash(const std::string* p) {
+    uint64_t x = reinterpret_cast<uintptr_t>(p);
+    x ^= x >> 29;
+    x *= 0x9E3779B97F4A7C15ULL;
+    return size_t(x >> 20);
+  }
+  void grow() {
+    std::vector<const std::string*> keys;
+    std::vector<Sym> values;
+    keys.swap(keys_);
+    values.swap(values_);
+    keys_.assign(keys.size() * 2, nullptr);
+    values_.assign(keys.size() * 2, 0);
+    count_ = 0;
+    for (size_t i = 0; i < keys.size(); ++i)
+      if (keys[i]) insert(keys[i], values[i]);
+  }
+  std::vector<const std::string*> keys_;
+  std::vector<Sym> values_;
+  size_t count_ = 0;
+};
+
 /// A builtin module: turns its evaluated arguments (and its children, which it instantiates
 /// through the evaluator) into a node.
 using BuiltinModule = NodePtr (*)(Evaluator& ev, const ast::ModuleInstantiation& inst,
@@ -67,12 +113,16 @@ class Evaluator {
   Sym intern(const std::string& name);
   /// Interned symbol of a string stored in the AST (cached by address).
   Sym sym(const std::string& astString) {
-    auto it = symCache_.find(&astString);
-    if (it != symCache_.end()) return it->second;
-    Sym s = intern(astString);
-    symCache_.emplace(&astString, s);
+    Sym s = symCache_.find(&astString);
+    if (s >= 0) return s;
+    s = intern(astString);
+    symCache_.insert(&astString, s);
     return s;
   }
+
+  /// Records every name a file can bind as a variable or define as a function, so calls of
+  /// builtins skip the variable and definition lookups that cannot succeed.
+  void scanNames(const ast::File& file);
   const std::string& name(Sym s) const { return names_[s]; }
   bool isDollar(Sym s) const { return names_[s][0] == '$'; }
   const ScopeTable& table(const ast::Scope& scope);
@@ -180,7 +230,21 @@ class Evaluator {
   std::string mainFile_;
   std::vector<std::string> names_;
   std::unordered_map<std::string, Sym> internTable_;
-  std::unordered_map<const std::string*, Sym> symCache_;
+  SymbolCache symCache_;
+  bool scanned_ = false;
+  std::vector<char> variableName_, functionName_;  // by Sym, filled by scanNames
+  std::vector<BuiltinFunction> builtinCache_;      // by Sym
+  std::vector<char> builtinLooked_;
+  void scanScope(const ast::Scope& scope);
+  void scanExpr(const ast::Expr& e);
+  void markVariable(const std::string& name);
+  bool maybeVariable(Sym s) const {
+    return !scanned_ || (size_t(s) < variableName_.size() && variableName_[s]);
+  }
+  bool maybeFunction(Sym s) const {
+    return !scanned_ || (size_t(s) < functionName_.size() && functionName_[s]);
+  }
+  BuiltinFunction builtin(Sym s);
   std::unordered_map<const ast::Scope*, std::unique_ptr<ScopeTable>> tables_;
   std::unordered_map<const ast::Expr*, Value> literals_;
   std::vector<const Context*> dynamic_;

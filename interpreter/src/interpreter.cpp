@@ -194,6 +194,9 @@ void evaluateProgram(Job& job) {
   loadUses(*parsed.file);
 
   Evaluator ev(log, options.file);
+  ev.scanNames(*parsed.file);
+  for (const auto& lib : libraries)
+    if (lib.second) ev.scanNames(*lib.second);
   ContextPtr root = ev.makeRootContext();
   auto top = std::make_shared<Node>();
   top->name = "group";
