@@ -18,3 +18,18 @@ foreach(test_source ${scad_value_tests})
     SCAD_VALUE_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 30)
 endforeach()
+
+# eval_*_test.cpp: the evaluator, node tree and .csg dump (scad::run end to end). Their case
+# files eval_*_cases.scad sit beside openscad-made expected output; regenerate with
+#   cd tests/interpreter && for f in eval_*_cases.scad; do a=$(sed -n '1s#^// args:##p' "$f");
+#     openscad -o "${f%.scad}.expected.echo" "$f" $a; done &&
+#     openscad -o eval_tree_cases.expected.csg eval_tree_cases.scad
+file(GLOB scad_eval_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eval*_test.cpp)
+foreach(test_source ${scad_eval_tests})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE scad_interpreter GTest::gtest_main)
+  target_compile_definitions(${test_name} PRIVATE
+    SCAD_EVAL_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 30)
+endforeach()
