@@ -69,9 +69,11 @@ ast::Location Driver::advance(const char* text, size_t len) {
   loc.file = f.displayName;
   loc.firstLine = f.line;
   loc.firstColumn = f.column;
+  tokenErrorLine = f.errorLine;
   for (size_t i = 0; i < len; ++i) {
     if (text[i] == '\n') {
       ++f.line;
+      ++f.errorLine;
       f.column = 1;
     } else {
       ++f.column;
@@ -80,6 +82,16 @@ ast::Location Driver::advance(const char* text, size_t len) {
   loc.lastLine = f.line;
   loc.lastColumn = f.column;
   return loc;
+}
+
+void Driver::countCarriageReturns(const char* text, size_t len) {
+  SourceFrame& f = frames.back();
+  for (size_t i = 0; i < len; ++i) {
+    if (text[i] == '\r') {
+      ++f.line;
+      f.column = 1;
+    }
+  }
 }
 
 bool Driver::pushInclude(const std::string& name) {
@@ -129,17 +141,18 @@ void Driver::lexerError(const std::string& what, int line) {
 }
 
 void Driver::syntaxError(const ast::Location&) {
-  // openscad reports the line the lexer is on, which is where the offending token ends.
+  // openscad reports the line the lexer is on (newlines only), where the offending token ends.
   messages.push_back({ast::ParseMessage::Severity::Error,
                       "ERROR: Parser error: syntax error in file " + errorName(frame().absPath) +
-                          ", line " + std::to_string(frame().line)});
+                          ", line " + std::to_string(frame().errorLine)});
   failed = true;
 }
 
 void Driver::stackExhausted() {
-  messages.push_back({ast::ParseMessage::Severity::Error,
-                      "ERROR: Parser error: memory exhausted in file " +
-                          errorName(frame().absPath) + ", line " + std::to_string(frame().line)});
+  messages.push_back(
+      {ast::ParseMessage::Severity::Error, "ERROR: Parser error: memory exhausted in file " +
+                                               errorName(frame().absPath) + ", line " +
+                                               std::to_string(frame().errorLine)});
   failed = true;
 }
 

@@ -17,7 +17,11 @@ struct SourceFrame {
   std::shared_ptr<const std::string> displayName;  // as printed in warnings (Location::file)
   std::string absPath;                             // resolved, for messages and nested lookups
   std::string dir;                                 // folder for include/use lookup
-  int line = 1, column = 1;                        // where the lexer is in this file
+  // Where the lexer is in this file. openscad keeps two line counts: node locations count a
+  // carriage return in whitespace as a line break too (so CRLF counts twice), while parser
+  // error messages count only newlines (flex's yylineno).
+  int line = 1, column = 1;
+  int errorLine = 1;
 };
 
 class Driver {
@@ -45,11 +49,16 @@ class Driver {
   /// Advances the current position over `text` and returns the token's span.
   ast::Location advance(const char* text, size_t len);
   ast::Location here() const;
-  /// Moves the current position back to the start of `loc` (after yyless(0)).
+  /// Moves the current position back to the start of `loc`, the text matched last (after
+  /// yyless(0)).
   void rewindTo(const ast::Location& loc) {
     frame().line = loc.firstLine;
     frame().column = loc.firstColumn;
+    frame().errorLine = tokenErrorLine;
   }
+  /// Whitespace: each carriage return also starts a line for node locations.
+  void countCarriageReturns(const char* text, size_t len);
+  int tokenErrorLine = 1;    // errorLine where the text matched last began
   ast::Location tokenLoc;    // span of the text matched last
   ast::Location tokenStart;  // where the string or `use` being scanned began
   std::string stringBuffer;  // decoded content of the string being scanned

@@ -77,10 +77,10 @@ include[ \t\r\n]*"<"  { BEGIN(cond_include); DRV.includeName.clear(); }
                         BEGIN(INITIAL);
                         yyless(0);
                         DRV.rewindTo(LOC);
-                        DRV.lexerError("Unterminated include statement", LOC.firstLine);
+                        DRV.lexerError("Unterminated include statement", DRV.tokenErrorLine);
                         return Parser::make_TOK_ERROR(LOC); }
 <<EOF>>               { BEGIN(INITIAL);
-                        DRV.lexerError("Unterminated include statement", DRV.frame().line);
+                        DRV.lexerError("Unterminated include statement", DRV.frame().errorLine);
                         return Parser::make_TOK_ERROR(DRV.here()); }
 }
 
@@ -99,10 +99,10 @@ use[ \t\r\n]*"<"      { BEGIN(cond_use); DRV.includeName.clear(); DRV.tokenStart
                         BEGIN(INITIAL);
                         yyless(0);
                         DRV.rewindTo(LOC);
-                        DRV.lexerError("Unterminated use statement", LOC.firstLine);
+                        DRV.lexerError("Unterminated use statement", DRV.tokenErrorLine);
                         return Parser::make_TOK_ERROR(LOC); }
 <<EOF>>               { BEGIN(INITIAL);
-                        DRV.lexerError("Unterminated use statement", DRV.frame().line);
+                        DRV.lexerError("Unterminated use statement", DRV.frame().errorLine);
                         return Parser::make_TOK_ERROR(DRV.here()); }
 }
 
@@ -157,11 +157,11 @@ use[ \t\r\n]*"<"      { BEGIN(cond_use); DRV.includeName.clear(); DRV.tokenStart
                         l.lastColumn = LOC.lastColumn;
                         return Parser::make_TOK_STRING(DRV.stringBuffer, l);
                       }
-<<EOF>>               { DRV.lexerError("Unterminated string", DRV.frame().line);
+<<EOF>>               { DRV.lexerError("Unterminated string", DRV.frame().errorLine);
                         return Parser::make_TOK_ERROR(DRV.here()); }
 }
 
-[\n\r\t ]+            { }
+[\n\r\t ]+            { DRV.countCarriageReturns(yytext, yyleng); }
 \/\/[^\n]*\n?         { }
 "/*"                  { BEGIN(cond_comment); }
 <cond_comment>{
@@ -169,7 +169,7 @@ use[ \t\r\n]*"<"      { BEGIN(cond_use); DRV.includeName.clear(); DRV.tokenStart
 [^*\n]+               { }
 "*"                   { }
 \n                    { }
-<<EOF>>               { DRV.lexerError("Unterminated comment", DRV.frame().line);
+<<EOF>>               { DRV.lexerError("Unterminated comment", DRV.frame().errorLine);
                         return Parser::make_TOK_ERROR(DRV.here()); }
 }
 

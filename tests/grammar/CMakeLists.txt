@@ -7,6 +7,7 @@ add_executable(grammar_tests
   test_statements.cpp
   test_expressions.cpp
   test_include.cpp
+  test_locations.cpp
   test_errors.cpp
   test_robustness.cpp)
 target_link_libraries(grammar_tests PRIVATE scad_grammar GTest::gtest_main Threads::Threads)

@@ -5,6 +5,7 @@ set -e
 cd "$(dirname "$0")/data"
 openscad -o expressions.expected.echo expressions.scad >/dev/null 2>&1
 openscad -o strings.expected.echo strings.scad >/dev/null 2>&1
+openscad -o locations.expected.echo locations.scad >/dev/null 2>&1
 cd errors
 for f in *.scad; do
   n=${f%.scad}
