@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "deform/deform.h"
+#include "handle_distance.h"
 
 namespace deform {
 
@@ -23,7 +24,6 @@ double pointSegmentDistance(const Eigen::RowVector3d& p, const Eigen::RowVector3
   return (p - (a + t * ab)).norm();
 }
 
-/// Distance from p to handle j (point or bone), in the column order of Handles.
 double handleDistance(const Handles& H, int j, const Eigen::RowVector3d& p) {
   if (j < H.P.size()) return (p - H.C.row(H.P(j))).norm();
   const int b = j - static_cast<int>(H.P.size());
@@ -49,7 +49,9 @@ bool handleConstraints(const Eigen::MatrixXd& V, const Handles& H, const HandleR
   }
   const double diag = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
   const bool homework = rule.tolerance >= 0.0;
-  const double tol = homework ? rule.tolerance : rule.snap_relative * std::max(diag, 1e-300);
+  const double tol = homework                    ? rule.tolerance
+                     : rule.snap_distance >= 0.0 ? rule.snap_distance
+                                                 : rule.snap_relative * std::max(diag, 1e-300);
   std::map<int, int> owner;  // vertex -> handle
   auto claim = [&](int v, int j) {
     auto it = owner.find(v);

@@ -2,11 +2,9 @@
 #include <limits>
 
 #include "deform/deform.h"
+#include "handle_distance.h"
 
 namespace deform {
-
-double handleDistance(const Handles& H, int j,
-                      const Eigen::RowVector3d& p);  // handle_constraints.cpp
 
 Eigen::MatrixXd nearestWeights(const Eigen::MatrixXd& V, const Handles& H,
                                const HandleConstraints& hc) {

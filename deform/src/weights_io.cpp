@@ -52,10 +52,6 @@ bool readTable(const std::string& path, Eigen::MatrixXd& A, std::string& error) 
     std::vector<double> vals;
     while (ls >> tok) {
       double v;
-      if (tok == "-nan" || tok == "nan") {
-        error = path + ":" + std::to_string(lineNo) + ": not a number ('" + tok + "')";
-        return false;
-      }
       if (!io::parseDouble(tok, v)) {
         error = path + ":" + std::to_string(lineNo) + ": expected a number, got '" + tok + "'";
         return false;
@@ -94,58 +90,62 @@ bool looksLikeLbs(const Eigen::MatrixXd& A, const Eigen::MatrixXd& V) {
 
 }  // namespace
 
+namespace {
+
+// A dmat: a first line of exactly two integers "cols rows" followed by cols*rows numbers.
+// Returns 1 parsed, 0 not a dmat, -1 error.
+int readDmat(const std::string& path, const std::string& text, Eigen::MatrixXd& W,
+             std::string& error) {
+  std::istringstream in(text);
+  std::string first;
+  std::getline(in, first);
+  std::istringstream fs(first);
+  std::string a, b, extra;
+  long long cols, rows;
+  if (!(fs >> a >> b) || (fs >> extra) || !io::parseInt(a, cols) || !io::parseInt(b, rows) ||
+      cols < 0 || rows < 0)
+    return 0;
+  std::vector<double> vals;
+  std::string line, tok;
+  int lineNo = 1;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    std::istringstream ls(line);
+    while (ls >> tok) {
+      double v;
+      if (!io::parseDouble(tok, v)) {
+        error = path + ":" + std::to_string(lineNo) + ": expected a number, got '" + tok + "'";
+        return -1;
+      }
+      vals.push_back(v);
+    }
+  }
+  // a two-column table whose first row happens to be integers is not a dmat
+  if (static_cast<long long>(vals.size()) != cols * rows) return 0;
+  W.resize(rows, cols);
+  for (long long j = 0; j < cols; ++j)
+    for (long long i = 0; i < rows; ++i) W(i, j) = vals[j * rows + i];
+  return 1;
+}
+
+}  // namespace
+
 bool readWeights(const std::string& path, const Eigen::MatrixXd& V, int expect_handles,
                  Eigen::MatrixXd& W, std::string& error) {
   std::string text;
   if (!io::readFile(path, text, error)) return false;
-  // dmat: a first line of exactly two integers followed by cols*rows numbers
-  {
-    std::istringstream in(text);
-    std::string first;
-    std::getline(in, first);
-    std::istringstream fs(first);
-    std::string a, b, extra;
-    long long cols, rows;
-    if ((fs >> a >> b) && !(fs >> extra) && io::parseInt(a, cols) && io::parseInt(b, rows) &&
-        cols >= 0 && rows >= 0) {
-      std::vector<double> vals;
-      std::string tok;
-      int lineNo = 1;
-      std::string line;
-      while (std::getline(in, line)) {
-        ++lineNo;
-        std::istringstream ls(line);
-        while (ls >> tok) {
-          double v;
-          if (!io::parseDouble(tok, v)) {
-            error = path + ":" + std::to_string(lineNo) + ": expected a number, got '" + tok + "'";
-            return false;
-          }
-          vals.push_back(v);
-        }
-      }
-      if (static_cast<long long>(vals.size()) == cols * rows && (rows != 1 || cols * rows != 2)) {
-        W.resize(rows, cols);
-        for (long long j = 0; j < cols; ++j)
-          for (long long i = 0; i < rows; ++i) W(i, j) = vals[j * rows + i];
-        goto check;
-      }
-      if (cols * rows > 2 || vals.size() > 0) {
-        // a two-integer first line that is not a dmat header: fall through to the table reader
-      }
-    }
-  }
-  {
+  const int dm = readDmat(path, text, W, error);
+  if (dm < 0) return false;
+  if (dm == 0) {
     Eigen::MatrixXd A;
     if (!readTable(path, A, error)) return false;
-    if (expect_handles > 0 && A.cols() == 4 * expect_handles && A.cols() != expect_handles)
+    if (expect_handles > 0 && A.cols() == 4 * expect_handles)
       W = weightsFromLbs(A);
     else if (expect_handles <= 0 && looksLikeLbs(A, V))
       W = weightsFromLbs(A);
     else
       W = A;
   }
-check:
   if (V.rows() > 0 && W.rows() != V.rows()) {
     error = path + ": " + std::to_string(W.rows()) + " weight rows, but the mesh has " +
             std::to_string(V.rows()) + " vertices";

@@ -221,6 +221,9 @@ struct HandleRule {
   double tolerance = -1.0;
   /// Default snapping tolerance, relative to the bounding-box diagonal of V.
   double snap_relative = 1e-6;
+  /// When >= 0, the default rule's absolute snapping tolerance instead (used for voxel and fixed
+  /// meshes, which cannot take the handles as new vertices).
+  double snap_distance = -1.0;
 };
 
 /// Fixed values for the weight solve.
