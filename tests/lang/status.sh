@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Prints a Markdown status of the corpus against the committed expected files: how many entries
 # scadform matches, and one line per mismatching entry with the first difference.
-#   status.sh SCADFORM > STATUS.md
+#   [ROBUSTNESS_LOGS="log ..."] status.sh SCADFORM > STATUS.md
 set -uo pipefail
 [ $# -eq 1 ] || { echo "usage: status.sh SCADFORM" >&2; exit 2; }
 scadform=$1
@@ -78,4 +78,15 @@ if [ ${#rows[@]} -gt 0 ]; then
   echo "| file | first difference |"
   echo "|---|---|"
   printf '%s\n' "${rows[@]}"
+fi
+
+# Optional: robustness results, from the output of tests/robustness/run.sh (or of ctest
+# --output-on-failure running it) in the files named by ROBUSTNESS_LOGS.
+if [ -n "${ROBUSTNESS_LOGS:-}" ]; then
+  echo
+  echo "## Robustness (tests/robustness)"
+  echo
+  for log in $ROBUSTNESS_LOGS; do
+    grep -hE '^(FAIL |robustness [a-z]+: )' "$log" | sed 's/^/- /'
+  done
 fi
