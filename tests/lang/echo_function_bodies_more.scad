@@ -1,0 +1,25 @@
+// More expression forms re-printed from function literals.
+echo(function(a, b) -(a + b) * -a - -b);
+echo(function(a) !(a && !a) || !!a);
+echo(function(a) (a ? 1 : 2) ? (a ? 3 : 4) : a ? 5 : 6);
+echo(function(a) a ^ 2 ^ 3 * (a ^ 2) ^ 3);
+echo(function(a) 1 - (2 - 3) - 4 + (5 + 6));
+echo(function(a) a / (2 * 3) % (4 / 5));
+echo(function(a) [a:2:a + 10][1]);
+echo(function(a) [[1, 2], [3, [4, [5]]]]);
+echo(function(a) [for (i = [0:a], j = [i:a]) if (i != j) [i, j] else each [i]]);
+echo(function(a) [for (i = 0, j = 1; i < a; i = i + 1, j = j * 2) let (k = i + j) k]);
+echo(function(a) [each [for (x = a) x], if (a) let (b = 1) b]);
+echo(function(a) let (b = let (c = a) c) b);
+echo(function(a) assert(a > 0) assert(a < 10, str("too big: ", a)) a);
+echo(function(a) echo(a = a, "x") echo() a);
+echo(function(a = 1, b = [1, 2], c = "s", d = undef, e = true) a);
+echo(function($a, _b) $a + _b + $fn + $children);
+echo(function(a) function(b) function(c) a + b + c);
+echo(function(a) a(1)(2)[3][4].x.y.z);
+echo(function(a) f(a = 1, b = 2)(c = 3));
+echo(function(a) 0.1 + 1e-7 + 1e21 + 123456789 + 1 / 3 + -0);
+echo(function(a) "tab\tnl\nq\"bs\\é€");
+echo(function(a) [0:1], function(a) [0:1:2], function(a) [a:-1:0]);
+echo(function() undef == undef && true != false);
+echo(function(x) x < 1 ? "a" : x <= 2 ? "b" : x > 3 ? "c" : x >= 4 ? "d" : "e");

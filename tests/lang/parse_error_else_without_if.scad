@@ -1,0 +1,3 @@
+// else with no if.
+echo(1);
+else echo(2);

@@ -1,0 +1,2 @@
+// A function literal without a body.
+f = function(x);

@@ -1,0 +1,2 @@
+// A range with an empty part.
+echo([0::3]);

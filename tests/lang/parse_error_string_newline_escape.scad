@@ -1,0 +1,3 @@
+// An escaped quote that leaves the string open.
+echo("abc\");
+echo("next");

@@ -1,0 +1,2 @@
+// Nested vectors, one bracket short.
+v = [[1, 2], [3, 4];
