@@ -6,13 +6,16 @@
 // surface vertices are rows [0, n), handle points follow, Steiner points come last. That is
 // checked after the run rather than trusted, because other switches (or a TetGen that merges
 // near-duplicate points) would renumber silently.
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -95,6 +98,128 @@ std::string lastLines(const std::string& text, int n) {
   for (size_t i = lines.size() > size_t(n) ? lines.size() - n : 0; i < lines.size(); ++i)
     out += (out.empty() ? "" : " | ") + lines[i];
   return out;
+}
+
+// TetGen's output, copied out of its tetgenio.
+struct TetgenResult {
+  std::vector<double> points;  // 3 per point
+  std::vector<int> tets;       // 4 per tet (corner nodes only), zero-based
+};
+
+bool writeAll(int fd, const void* data, size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    ssize_t k = ::write(fd, p, n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k;
+    n -= size_t(k);
+  }
+  return true;
+}
+
+// Runs TetGen in a forked child so that its assertion failures and crashes (some switch
+// combinations segfault inside TetGen 1.5) become error messages instead of killing the
+// caller. The child sends the mesh back through a pipe: int32 status, then either
+// (int64 #points, int64 #tets, points, tets) or (int64 length, message).
+bool runTetgen(char* switches, tetgenio& in, TetgenResult& res, std::string& error) {
+  int fds[2];
+  if (::pipe(fds) != 0) {
+    error = std::string("cannot start TetGen: pipe: ") + std::strerror(errno);
+    return false;
+  }
+  std::fflush(stdout);
+  std::fflush(stderr);
+  pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    error = std::string("cannot start TetGen: fork: ") + std::strerror(errno);
+    return false;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    int32_t status = 0;
+    std::string message;
+    tetgenio out;
+    {
+      StdoutCapture capture;  // TetGen prints to stdout even with Q
+      try {
+        tetrahedralize(switches, &in, &out);
+      } catch (int code) {
+        status = code == 0 ? -1 : code;
+        message = lastLines(capture.restore(), 3);
+      } catch (...) {
+        status = -1;
+      }
+    }
+    bool ok = writeAll(fds[1], &status, sizeof status);
+    if (status == 0) {
+      int64_t np = out.numberofpoints, nt = out.tetrahedronlist ? out.numberoftetrahedra : 0;
+      std::vector<int32_t> tets(size_t(nt) * 4);
+      for (int64_t t = 0; t < nt; ++t)
+        for (int c = 0; c < 4; ++c)
+          tets[4 * t + c] = out.tetrahedronlist[t * out.numberofcorners + c] - out.firstnumber;
+      ok = ok && writeAll(fds[1], &np, sizeof np) && writeAll(fds[1], &nt, sizeof nt) &&
+           writeAll(fds[1], out.pointlist, sizeof(double) * 3 * np) &&
+           writeAll(fds[1], tets.data(), sizeof(int32_t) * tets.size());
+    } else {
+      int64_t len = int64_t(message.size());
+      ok = ok && writeAll(fds[1], &len, sizeof len) && writeAll(fds[1], message.data(), len);
+    }
+    ::close(fds[1]);
+    ::_exit(ok ? 0 : 3);
+  }
+  ::close(fds[1]);
+  std::string buf;
+  char chunk[65536];
+  for (;;) {
+    ssize_t k = ::read(fds[0], chunk, sizeof chunk);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) break;
+    buf.append(chunk, size_t(k));
+  }
+  ::close(fds[0]);
+  int wstatus = 0;
+  while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(wstatus)) {
+    error = std::string("TetGen crashed (") + strsignal(WTERMSIG(wstatus)) + ")";
+    return false;
+  }
+  size_t pos = 0;
+  auto take = [&](void* dst, size_t n) {
+    if (buf.size() - pos < n) return false;
+    std::memcpy(dst, buf.data() + pos, n);
+    pos += n;
+    return true;
+  };
+  int32_t status;
+  if (!WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0 || !take(&status, sizeof status)) {
+    error = "TetGen did not return a result";
+    return false;
+  }
+  if (status != 0) {
+    int64_t len = 0;
+    std::string said;
+    if (take(&len, sizeof len) && len >= 0 && size_t(len) <= buf.size() - pos)
+      said = buf.substr(pos, size_t(len));
+    error = "TetGen failed (code " + std::to_string(status) + "): " + tetgenErrorText(status) +
+            (said.empty() ? "" : " [TetGen: " + said + "]");
+    return false;
+  }
+  int64_t np, nt;
+  if (!take(&np, sizeof np) || !take(&nt, sizeof nt) || np < 0 || nt < 0 ||
+      buf.size() - pos != size_t(np) * 3 * sizeof(double) + size_t(nt) * 4 * sizeof(int32_t)) {
+    error = "TetGen returned a malformed result";
+    return false;
+  }
+  res.points.resize(size_t(np) * 3);
+  take(res.points.data(), res.points.size() * sizeof(double));
+  std::vector<int32_t> tets(size_t(nt) * 4);
+  take(tets.data(), tets.size() * sizeof(int32_t));
+  res.tets.assign(tets.begin(), tets.end());
+  return true;
 }
 
 // Barycentric coordinates (u, v, w) of the point of triangle abc closest to p, by the usual
@@ -337,7 +462,7 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
   for (int b = 0; b < H.B.rows(); ++b)
     for (int c : boneCand[b]) hv.bone[b].push_back(candVertex[c]);
 
-  tetgenio in, out;
+  tetgenio in;
   in.firstnumber = 0;
   in.numberofpoints = nSurf + int(extra.size());
   in.pointlist = new REAL[size_t(in.numberofpoints) * 3];
@@ -370,47 +495,34 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
   if (sw.find('z') == std::string::npos) sw += 'z';
   std::vector<char> swBuf(sw.begin(), sw.end());
   swBuf.push_back('\0');
-  {
-    StdoutCapture capture;
-    try {
-      tetrahedralize(swBuf.data(), &in, &out);
-    } catch (int code) {
-      std::string said = lastLines(capture.restore(), 3);
-      error = "TetGen failed (code " + std::to_string(code) + "): " + tetgenErrorText(code) +
-              (said.empty() ? "" : " [TetGen: " + said + "]");
-      return false;
-    } catch (const std::exception& e) {
-      error = std::string("TetGen failed: ") + e.what();
-      return false;
-    } catch (...) {
-      error = "TetGen failed with an unknown exception";
-      return false;
-    }
+  TetgenResult res;
+  if (!runTetgen(swBuf.data(), in, res, error)) {
+    error += " (switches '" + sw + "')";
+    return false;
   }
-  if (out.numberoftetrahedra <= 0 || out.tetrahedronlist == nullptr) {
+  const long long np = (long long)res.points.size() / 3, nt = (long long)res.tets.size() / 4;
+  if (nt <= 0) {
     error = "TetGen produced no tetrahedra (switches '" + sw + "')";
     return false;
   }
-  if (out.numberofpoints < in.numberofpoints) {
+  if (np < in.numberofpoints) {
     error = "TetGen dropped input points (" + std::to_string(in.numberofpoints) + " in, " +
-            std::to_string(out.numberofpoints) + " out; switches '" + sw + "')";
+            std::to_string(np) + " out; switches '" + sw + "')";
     return false;
   }
   for (int i = 0; i < in.numberofpoints; ++i)
     for (int c = 0; c < 3; ++c)
-      if (out.pointlist[3 * i + c] != in.pointlist[3 * i + c]) {
+      if (res.points[3 * i + c] != in.pointlist[3 * i + c]) {
         error = "TetGen renumbered the input vertices (row " + std::to_string(i) +
                 " moved; switches '" + sw + "'): the surface vertices must come first";
         return false;
       }
-  M.V.resize(out.numberofpoints, 3);
-  for (int i = 0; i < out.numberofpoints; ++i)
-    for (int c = 0; c < 3; ++c) M.V(i, c) = out.pointlist[3 * i + c];
-  const int corners = out.numberofcorners;
-  M.T.resize(out.numberoftetrahedra, 4);
-  for (int t = 0; t < out.numberoftetrahedra; ++t)
-    for (int c = 0; c < 4; ++c)
-      M.T(t, c) = out.tetrahedronlist[size_t(t) * corners + c] - out.firstnumber;
+  M.V.resize(np, 3);
+  for (long long i = 0; i < np; ++i)
+    for (int c = 0; c < 3; ++c) M.V(i, c) = res.points[3 * i + c];
+  M.T.resize(nt, 4);
+  for (long long t = 0; t < nt; ++t)
+    for (int c = 0; c < 4; ++c) M.T(t, c) = res.tets[4 * t + c];
   if (M.T.minCoeff() < 0 || M.T.maxCoeff() >= M.V.rows()) {
     error = "TetGen returned out-of-range tetrahedron indices";
     return false;

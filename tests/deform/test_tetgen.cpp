@@ -142,3 +142,26 @@ TEST(Tetgen, HandleOutsideIsAnError) {
   EXPECT_NE(err.find("handle 0"), std::string::npos) << err;
   EXPECT_NE(err.find("outside"), std::string::npos) << err;
 }
+
+TEST(Tetgen, CrashesAndErrorsBecomeMessages) {
+  TriSurface box = makeBox({0, 0, 0}, {1, 1, 1});
+  TetMesh M;
+  HandleVertices hv;
+  int n;
+  std::vector<std::string> notes;
+  std::string err;
+  TetgenOptions opt;
+  opt.switches = "pYT1e30";  // TetGen 1.5 segfaults here; it runs in a child process
+  EXPECT_FALSE(tetrahedralizeSurface(box, HandleGeometry(), opt, M, hv, n, notes, err));
+  EXPECT_NE(err.find("TetGen"), std::string::npos) << err;
+  opt.switches = "pYd";  // detect intersections only: no tets
+  EXPECT_FALSE(tetrahedralizeSurface(box, HandleGeometry(), opt, M, hv, n, notes, err));
+  EXPECT_NE(err.find("no tetrahedra"), std::string::npos) << err;
+  opt.switches = "pY;rm";
+  EXPECT_FALSE(tetrahedralizeSurface(box, HandleGeometry(), opt, M, hv, n, notes, err));
+  EXPECT_NE(err.find("bad TetGen switches"), std::string::npos) << err;
+  // And the process is still fine afterwards.
+  opt.switches = "pq1.414Y";
+  EXPECT_TRUE(tetrahedralizeSurface(box, HandleGeometry(), opt, M, hv, n, notes, err)) << err;
+  EXPECT_NEAR(tetVolumes(M).sum(), 1.0, 1e-12);
+}

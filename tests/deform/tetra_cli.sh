@@ -75,6 +75,8 @@ expect 0 "tetra: .* 6000 tets" "$work/vv.mesh" -- "$bin" tetra "$work/box.off" -
 expect 1 "open.off: surface is not closed" "$out" -- "$bin" tetra "$work/open.off" -o "$out"
 expect 1 "cross.off: surface intersects itself" "$out" -- "$bin" tetra "$work/cross.off" -o "$out"
 expect 1 "handle 0 .* outside the solid" "$out" -- "$bin" tetra "$work/box.off" --handles "$work/outside_handles.txt" -o "$out"
+# TetGen 1.5 segfaults on this switch; it runs in a child process, so that is a message.
+expect 1 "TetGen (crashed|failed)" "$out" -- "$bin" tetra "$work/box.off" --switches pYT1e30 -o "$out"
 expect 2 "empty voxel file" "$out" -- "$bin" tetra "$work/empty_voxel_info.txt" -o "$out"
 expect 2 "trunc.stl:[0-9]+: .*" "$out" -- "$bin" tetra "$work/trunc.stl" -o "$out"
 expect 2 "nan.stl:5: .*finite" "$out" -- "$bin" tetra "$work/nan.stl" -o "$out"
