@@ -612,22 +612,27 @@ SCAD_IS(is_function, v.isFunction())
 
 #undef SCAD_IS
 
-// DXF files are not supported; openscad's message for a file it cannot open.
-Value dxfFunction(const Arguments& a, Log& log, const ast::Location& loc) {
+// DXF files are not supported; openscad's messages for positional arguments and for a file
+// it cannot open (the `file` argument printed as str() prints it).
+Value dxfFunction(const char* name, const Arguments& a, Log& log, const ast::Location& loc) {
   std::string file;
   for (const CallArgument& arg : a) {
-    if (arg.name == "file" && arg.value.isString()) file = arg.value.str();
+    if (arg.name.empty()) {
+      log.warning(std::string(name) + "(..., =...) is not supported", loc);
+    } else if (arg.name == "file") {
+      file = arg.value.toString();
+    }
   }
   log.warning("Can't open DXF file '" + file + "'!", loc);
   return Value();
 }
 
 Value fn_dxf_dim(const Arguments& a, Log& log, const ast::Location& loc) {
-  return dxfFunction(a, log, loc);
+  return dxfFunction("dxf_dim", a, log, loc);
 }
 
 Value fn_dxf_cross(const Arguments& a, Log& log, const ast::Location& loc) {
-  return dxfFunction(a, log, loc);
+  return dxfFunction("dxf_cross", a, log, loc);
 }
 
 const std::unordered_map<std::string, BuiltinFunction>& functionTable() {

@@ -359,3 +359,4 @@ echo(search("a", undef), search("ab", 5, 0), search("a", [["a"], ["a"]], "x"), s
 echo(search("a", [["a"]], 1, -2.5), search("a", [["a"]], 1, -1), search(1, [[1]], 1, -1));
 echo(version_num([2021, 1, 0]), version_num([1, 2, 3]), version_num([1, 2]), version_num([1]), version_num([]), version_num([1, 2, 3, 4]), version_num([1, 2, 3], 5), version([1, 2, 3]), version(1), version_num(1));
 echo(rands(-1/0, [1], 2, 3), rands(0, 1/0, "a"), rands(0, 1, 1/0, "a"));
+echo(dxf_dim("x.dxf"), dxf_dim(file = 5), dxf_cross(layer = "l", file = "y.dxf"), dxf_dim(5, "q.dxf"), dxf_cross(5, file = true, layer = 3), dxf_dim(file = [1, "a"]));
