@@ -5,6 +5,7 @@
 // nothing to stderr; otherwise ECHO/WARNING/... lines go to stderr (-q keeps only errors).
 // Each output is written to a temporary next to it and renamed, so a failed run leaves no
 // partial file.
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -71,6 +72,11 @@ bool writeOutput(const std::string& path, const std::string& data) {
 }  // namespace
 
 int renderCommand(int argc, char** argv) {
+  // Keep freed memory in the heap instead of returning big blocks to the kernel: growing
+  // lists would otherwise fault in fresh pages on every reallocation (costly on VMs).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
   std::vector<std::string> outputs;
   scad::RunOptions options;
   std::string exportFormat;

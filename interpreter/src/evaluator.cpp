@@ -42,6 +42,18 @@ uint64_t printedElementCount(uint64_t n) {
   return steps & max32;
 }
 
+// fmod, exact and faster for integers below 2^52 (then every step is exact arithmetic).
+double fastFmod(double x, double y) {
+  const double limit = 4503599627370496.0;  // 2^52
+  if (std::fabs(x) < limit && std::fabs(y) < limit && y != 0 && x == std::trunc(x) &&
+      y == std::trunc(y)) {
+    double r = x - std::trunc(x / y) * y;
+    if (std::fabs(r) >= std::fabs(y) || (r != 0 && (r < 0) != (x < 0))) return std::fmod(x, y);
+    return r == 0 ? std::copysign(0.0, x) : r;
+  }
+  return std::fmod(x, y);
+}
+
 bool isLiteralNumber(const ast::Expr& e) {
   if (e.kind == ast::ExprKind::Number) return true;
   return e.kind == ast::ExprKind::Unary && (e.op == ast::Op::Negate || e.op == ast::Op::Plus) &&
@@ -77,6 +89,7 @@ Sym Evaluator::intern(const std::string& name) {
   if (it != internTable_.end()) return it->second;
   Sym s = Sym(names_.size());
   names_.push_back(name.empty() ? std::string(" ") : name);
+  dollar_.push_back(!name.empty() && name[0] == '$');
   internTable_.emplace(name, s);
   return s;
 }
@@ -381,8 +394,15 @@ Value Evaluator::eval(const ast::Expr& e, const ContextPtr& c) {
       literals_.emplace(&e, v);
       return v;
     }
-    case K::Identifier:
-      return lookupVariable(sym(e.text), *c, e.loc);
+    case K::Identifier: {
+      Sym s = sym(e.text);
+      if (!dollar_[s]) {
+        for (const Context* p = c.get(); p; p = p->parent.get())
+          for (const Binding& b : p->vars)
+            if (b.sym == s) return b.value;
+      }
+      return lookupVariable(s, *c, e.loc);
+    }
     case K::Vector:
       return evalVector(e, c);
     case K::Range: {
@@ -427,6 +447,35 @@ Value Evaluator::eval(const ast::Expr& e, const ContextPtr& c) {
       }
       Value a = eval(*e.operands[0], c);
       Value b = eval(*e.operands[1], c);
+      if (a.isNumber() && b.isNumber()) {
+        double x = a.toDouble(), y = b.toDouble();
+        switch (e.op) {
+          case ast::Op::Add:
+            return Value(x + y);
+          case ast::Op::Subtract:
+            return Value(x - y);
+          case ast::Op::Multiply:
+            return Value(x * y);
+          case ast::Op::Less:
+            return Value(x < y);
+          case ast::Op::LessEqual:
+            return Value(x <= y);
+          case ast::Op::Greater:
+            return Value(x > y);
+          case ast::Op::GreaterEqual:
+            return Value(x >= y);
+          case ast::Op::Equal:
+            return Value(x == y);
+          case ast::Op::NotEqual:
+            return Value(x != y);
+          case ast::Op::Divide:
+            return Value(x / y);
+          case ast::Op::Modulo:
+            return Value(fastFmod(x, y));
+          default:
+            break;
+        }
+      }
       return binaryOp(e.op, a, b, log_, e.loc);
     }
     case K::Ternary:
@@ -512,28 +561,9 @@ Value Evaluator::evalVector(const ast::Expr& e, const ContextPtr& c) {
 void Evaluator::evalListElement(const ast::Expr& e, const ContextPtr& c, ValueList& out) {
   using K = ast::ExprKind;
   switch (e.kind) {
-    case K::LcFor: {
-      const ast::Expr& body = *e.operands[0];
-      std::function<void(size_t, const ContextPtr&)> loop = [&](size_t i, const ContextPtr& ctx) {
-        if (i == e.args.size()) {
-          evalListElement(body, ctx, out);
-          return;
-        }
-        const ast::Assignment& a = e.args[i];
-        Value seq = a.expr ? eval(*a.expr, ctx) : Value();
-        Sym s = sym(a.name);
-        bool dollar = isDollar(s);
-        ContextPtr lc = std::make_shared<Context>(ctx);
-        iterate(seq, e.loc, [&](const Value& v) {
-          if (lc.use_count() != 1) lc = std::make_shared<Context>(ctx);
-          lc->set(s, v, dollar);
-          DynamicScope ds(*this, lc.get());
-          loop(i + 1, lc);
-        });
-      };
-      loop(0, c);
+    case K::LcFor:
+      lcFor(e, 0, c, out);
       return;
-    }
     case K::LcForC: {
       auto lc = std::make_shared<Context>(c);
       DynamicMark mark{dynamic_, dynamic_.size()};
@@ -600,6 +630,34 @@ void Evaluator::evalListElement(const ast::Expr& e, const ContextPtr& c, ValueLi
     default:
       out.push_back(eval(e, c));
   }
+}
+
+void Evaluator::lcFor(const ast::Expr& e, size_t i, const ContextPtr& ctx, ValueList& out) {
+  if (i == e.args.size()) {
+    evalListElement(*e.operands[0], ctx, out);
+    return;
+  }
+  const ast::Assignment& a = e.args[i];
+  Value seq = a.expr ? eval(*a.expr, ctx) : Value();
+  Sym s = sym(a.name);
+  bool dollar = isDollar(s);
+  // One frame per loop, rebound in place unless a closure kept the previous iteration's.
+  if (i + 1 == e.args.size() && e.operands[0]->kind != ast::ExprKind::LcIf &&
+      out.capacity() - out.size() < 64) {
+    uint64_t n = seq.isRange() ? seq.range().numValues() : seq.isVector() ? seq.vec().size() : 0;
+    if (n < kMaxLoopElements) out.reserve(out.size() + size_t(n));
+  }
+  ContextPtr lc = std::make_shared<Context>(ctx);
+  lc->add(s, Value(), dollar);
+  iterate(seq, e.loc, [&](const Value& v) {
+    if (lc.use_count() != 1) {
+      lc = std::make_shared<Context>(ctx);
+      lc->add(s, Value(), dollar);
+    }
+    lc->vars[0].value = v;
+    DynamicScope ds(*this, lc.get());
+    lcFor(e, i + 1, lc, out);
+  });
 }
 
 void Evaluator::doEcho(const ast::AssignmentList& args, const ContextPtr& c) {

@@ -124,7 +124,7 @@ class Evaluator {
   /// builtins skip the variable and definition lookups that cannot succeed.
   void scanNames(const ast::File& file);
   const std::string& name(Sym s) const { return names_[s]; }
-  bool isDollar(Sym s) const { return names_[s][0] == '$'; }
+  bool isDollar(Sym s) const { return dollar_[s] != 0; }
   const ScopeTable& table(const ast::Scope& scope);
 
   // ---- contexts
@@ -213,6 +213,7 @@ class Evaluator {
                       const ast::Location& callLoc);
   Value evalVector(const ast::Expr& e, const ContextPtr& c);
   void evalListElement(const ast::Expr& e, const ContextPtr& c, ValueList& out);
+  void lcFor(const ast::Expr& e, size_t var, const ContextPtr& c, ValueList& out);
   void doEcho(const ast::AssignmentList& args, const ContextPtr& c);
   void doAssert(const ast::AssignmentList& args, const ContextPtr& c, const ast::Location& loc,
                 const char* traceName);
@@ -229,6 +230,7 @@ class Evaluator {
   Log& log_;
   std::string mainFile_;
   std::vector<std::string> names_;
+  std::vector<char> dollar_;  // by Sym: the name starts with '$'
   std::unordered_map<std::string, Sym> internTable_;
   SymbolCache symCache_;
   bool scanned_ = false;
