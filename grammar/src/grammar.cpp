@@ -27,25 +27,9 @@ bool readFileText(const std::string& path, std::string& text) {
   return true;
 }
 
-void deferredDelete(void* node, void (*destroy)(void*)) {
-  struct Pending {
-    void* node;
-    void (*destroy)(void*);
-  };
-  thread_local std::vector<Pending> pending;
-  thread_local bool running = false;
-  if (running) {
-    pending.push_back({node, destroy});
-    return;
-  }
-  running = true;
-  destroy(node);  // children whose count drops to zero are queued, not destroyed in place
-  while (!pending.empty()) {
-    Pending p = pending.back();
-    pending.pop_back();
-    p.destroy(p.node);
-  }
-  running = false;
+PendingReleases& pendingReleases() {
+  thread_local PendingReleases pending;
+  return pending;
 }
 
 }  // namespace scad::grammar
