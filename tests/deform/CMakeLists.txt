@@ -31,3 +31,9 @@ target_link_libraries(deform_weights_tests PRIVATE scad_deform GTest::gtest_main
 target_compile_definitions(deform_weights_tests PRIVATE
   SCADFORM_SHARED_DIR="${SCADFORM_SHARED_DIR}")
 gtest_discover_tests(deform_weights_tests DISCOVERY_TIMEOUT 60)
+if(TARGET scadform)
+  add_test(NAME deform_weights_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/weights_cli.sh $<TARGET_FILE:scadform>
+            ${SCADFORM_SHARED_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(deform_weights_cli PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

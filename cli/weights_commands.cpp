@@ -1,0 +1,298 @@
+// `scadform weights` and `scadform deform`: skinning weights (nearest, linear, bounded
+// biharmonic) for a set of handles, and linear blend skinning of a pose. Argument parsing only;
+// the work is in deform/ (deform/README.md documents the file formats).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include "commands.h"
+#include "deform/deform.h"
+
+namespace scadform {
+namespace {
+
+const char* kWeightsUsage =
+    "usage: scadform weights IN --handles H.txt -o W.txt [--format lbs|dmat|plain]\n"
+    "                        [--method nearest|linear|bbw] [--no-bounds] [--no-normalize]\n"
+    "                        [--handle-tolerance T] [--tolerance K] [--threads N]\n"
+    "                        [--switches S] [--max-faces N] [--voxel-split 5|6] [--voxel D]\n"
+    "       scadform weights --vertices V.txt --tets T.txt --handles H.txt -o W.txt ...\n"
+    "  IN: .stl/.off/.obj (TetGen, handles inserted), .mesh, .node/.ele, .vtk, voxel_info.txt\n"
+    "  --handle-tolerance T: the homework's rule: a handle constrains the vertices within T\n"
+    "      of it and nothing else (a handle that constrains none is a warning)\n"
+    "  --format: lbs (default; the homework's LBS matrix), dmat (libigl text), plain (#V x #H)\n";
+const char* kDeformUsage =
+    "usage: scadform deform IN --handles H.txt --pose P.txt -o OUT.{stl,off,obj,mesh,vtk}\n"
+    "                       [--method nearest|linear|bbw] [--weights W] [--no-bounds]\n"
+    "                       [--no-normalize] [--handle-tolerance T] [--tolerance K]\n"
+    "                       [--threads N] [--switches S] [--max-faces N] [--voxel-split 5|6]\n"
+    "                       [--voxel D]\n"
+    "  --weights W: weights saved by `scadform weights` (lbs, dmat or plain) instead of\n"
+    "      computing them\n";
+
+int usage(const char* text, const std::string& problem) {
+  std::cerr << "scadform: " << problem << "\n" << text;
+  return 2;
+}
+
+bool parseNumber(const std::string& s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end == s.c_str() + s.size() && std::isfinite(v);
+}
+
+bool parseInteger(const std::string& s, long& v) {
+  char* end = nullptr;
+  v = std::strtol(s.c_str(), &end, 10);
+  return !s.empty() && end == s.c_str() + s.size();
+}
+
+struct Options {
+  deform::InputSpec in;
+  std::string handlesPath, out, posePath, weightsPath;
+  std::string method = "bbw";
+  std::string format;
+  deform::BBWOptions bbw;
+  double handleTolerance = -1;
+};
+
+// Parses the options both commands share; returns -1 to go on, else an exit code.
+int parse(int argc, char** argv, bool deformCmd, Options& o) {
+  const char* text = deformCmd ? kDeformUsage : kWeightsUsage;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string& v) {
+      if (i + 1 >= argc) return false;
+      v = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (a == "-o" || a == "--output") {
+      if (!value(o.out)) return usage(text, "-o needs a file name");
+    } else if (a == "--handles") {
+      if (!value(o.handlesPath)) return usage(text, "--handles needs a file name");
+    } else if (a == "--method") {
+      if (!value(o.method) || (o.method != "nearest" && o.method != "linear" && o.method != "bbw"))
+        return usage(text, "--method must be nearest, linear or bbw");
+    } else if (a == "--no-bounds") {
+      o.bbw.bounds = false;
+    } else if (a == "--no-normalize") {
+      o.bbw.normalize = false;
+    } else if (a == "--handle-tolerance") {
+      if (!value(v) || !parseNumber(v, o.handleTolerance) || o.handleTolerance < 0)
+        return usage(text, "--handle-tolerance needs a non-negative distance");
+    } else if (a == "--tolerance") {
+      if (!value(v) || !parseNumber(v, o.bbw.tolerance) || !(o.bbw.tolerance > 0))
+        return usage(text, "--tolerance needs a positive KKT tolerance");
+    } else if (a == "--threads") {
+      long n;
+      if (!value(v) || !parseInteger(v, n) || n < 0 || n > 1024)
+        return usage(text, "--threads needs a thread count (0: all cores)");
+      o.bbw.threads = static_cast<int>(n);
+    } else if (!deformCmd && a == "--format") {
+      if (!value(o.format) || (o.format != "lbs" && o.format != "dmat" && o.format != "plain"))
+        return usage(text, "--format must be lbs, dmat or plain");
+    } else if (deformCmd && a == "--pose") {
+      if (!value(o.posePath)) return usage(text, "--pose needs a file name");
+    } else if (deformCmd && a == "--weights") {
+      if (!value(o.weightsPath)) return usage(text, "--weights needs a file name");
+    } else if (a == "--vertices") {
+      if (!value(o.in.verticesPath)) return usage(text, "--vertices needs a file name");
+    } else if (a == "--tets") {
+      if (!value(o.in.tetsPath)) return usage(text, "--tets needs a file name");
+    } else if (a == "--switches") {
+      if (!value(o.in.tetgen.switches)) return usage(text, "--switches needs a value");
+    } else if (a == "--max-faces") {
+      long n;
+      if (!value(v) || !parseInteger(v, n) || n < 0)
+        return usage(text, "--max-faces needs a non-negative integer (0: never simplify)");
+      o.in.tetgen.maxFaces = static_cast<int>(n);
+    } else if (a == "--voxel-split") {
+      long n;
+      if (!value(v) || !parseInteger(v, n) || (n != 5 && n != 6))
+        return usage(text, "--voxel-split must be 5 or 6");
+      o.in.voxelSplit = static_cast<int>(n);
+    } else if (a == "--voxel") {
+      if (!value(v) || !parseNumber(v, o.in.voxelDx) || !(o.in.voxelDx > 0))
+        return usage(text, "--voxel needs a positive voxel size");
+    } else if (a == "-h" || a == "--help") {
+      std::cout << text;
+      return 0;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage(text, "unknown option '" + a + "'");
+    } else if (o.in.path.empty()) {
+      o.in.path = a;
+    } else {
+      return usage(text, "more than one input file ('" + o.in.path + "', '" + a + "')");
+    }
+  }
+  if (o.out.empty()) return usage(text, "no output file (-o OUT)");
+  if (o.handlesPath.empty()) return usage(text, "no handles file (--handles H.txt)");
+  if (deformCmd && o.posePath.empty()) return usage(text, "no pose file (--pose P.txt)");
+  if (o.in.path.empty() && o.in.verticesPath.empty() && o.in.tetsPath.empty())
+    return usage(text, "no input file");
+  return -1;
+}
+
+// The positions to insert into a TetGen mesh: those of point handles and bone ends.
+deform::HandleGeometry geometryOf(const deform::Handles& H) {
+  std::vector<int> map(H.C.rows(), -1), rows;
+  auto use = [&](int c) {
+    if (map[c] < 0) {
+      map[c] = static_cast<int>(rows.size());
+      rows.push_back(c);
+    }
+    return map[c];
+  };
+  deform::HandleGeometry G;
+  for (int i = 0; i < H.P.size(); ++i) use(H.P(i));
+  G.B.resize(H.BE.rows(), 2);
+  for (int b = 0; b < H.BE.rows(); ++b) {
+    G.B(b, 0) = use(H.BE(b, 0));
+    G.B(b, 1) = use(H.BE(b, 1));
+  }
+  G.P.resize(rows.size(), 3);
+  for (size_t r = 0; r < rows.size(); ++r) G.P.row(r) = H.C.row(rows[r]);
+  return G;
+}
+
+struct Computed {
+  deform::LoadedInput loaded;
+  deform::Handles H;
+  deform::HandleConstraints hc;
+  Eigen::MatrixXd W;
+  deform::SolveReport report;
+  double seconds = 0;
+};
+
+// Loads the mesh and handles and computes (or reads) the weights; -1 to go on, else exit code.
+int computeWeights(Options& o, Computed& c) {
+  std::string error;
+  if (!deform::readHandles(o.handlesPath, c.H, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return 2;
+  }
+  if (c.H.CE.rows() > 0) {
+    std::cerr << "scadform: " << o.handlesPath << ": cage edges are not supported ("
+              << c.H.CE.rows() << " in the file); use point or bone handles\n";
+    return 2;
+  }
+  if (c.H.count() == 0) {
+    std::cerr << "scadform: " << o.handlesPath << ": no point or bone handles\n";
+    return 2;
+  }
+  o.in.handles = geometryOf(c.H);
+  if (!deform::loadTetMeshInput(o.in, c.loaded, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return c.loaded.unreadable ? 2 : 1;
+  }
+  for (const std::string& n : c.loaded.notes) std::cerr << "scadform: " << n << "\n";
+  const deform::TetMesh& M = c.loaded.mesh;
+  deform::HandleRule rule;
+  if (o.handleTolerance >= 0) {
+    rule.tolerance = o.handleTolerance;
+  } else if (!c.loaded.handlesInserted && M.T.rows() > 0) {
+    // voxel and fixed meshes: a handle within half a mean edge of a vertex snaps to it
+    double edge = 0;
+    for (Eigen::Index t = 0; t < M.T.rows(); ++t)
+      edge += (M.V.row(M.T(t, 0)) - M.V.row(M.T(t, 1))).norm();
+    rule.snap_distance = 0.5 * edge / static_cast<double>(M.T.rows());
+  }
+  if (!deform::handleConstraints(M.V, c.H, rule, c.hc, error)) {
+    std::cerr << "scadform: " << o.handlesPath << ": " << error << "\n";
+    return 1;
+  }
+  for (const std::string& w : c.hc.warnings) std::cerr << "scadform: warning: " << w << "\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!o.weightsPath.empty()) {
+    if (!deform::readWeights(o.weightsPath, M.V, c.H.count(), c.W, error)) {
+      std::cerr << "scadform: " << error << "\n";
+      return 2;
+    }
+    c.report.ok = true;
+    o.method = "file";
+  } else if (o.method == "nearest") {
+    c.W = deform::nearestWeights(M.V, c.H, c.hc);
+    c.report.ok = true;
+  } else if (o.method == "linear") {
+    c.W = deform::linearWeights(M.V, c.H, c.hc, o.bbw.normalize);
+    c.report.ok = true;
+  } else if (!deform::bbwWeights(M.V, M.T, c.hc, o.bbw, c.W, c.report)) {
+    std::cerr << "scadform: " << c.report.message << "\n";
+    return 1;
+  }
+  c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return -1;
+}
+
+void printSummary(const char* cmd, const Options& o, const Computed& c) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "%s: %lld vertices, %lld tets, %d handles, method %s, %.3f s (mesh %.3f s), "
+                "%d iterations, KKT residual %.3g\n",
+                cmd, static_cast<long long>(c.loaded.mesh.V.rows()),
+                static_cast<long long>(c.loaded.mesh.T.rows()), c.H.count(), o.method.c_str(),
+                c.seconds, c.loaded.seconds, c.report.iterations, c.report.kkt_residual);
+  std::cerr << buf;
+}
+
+int weightsCommand(int argc, char** argv) {
+  Options o;
+  const int rc = parse(argc, argv, false, o);
+  if (rc >= 0) return rc;
+  deform::WeightFormat fmt = deform::WeightFormat::Lbs;
+  if (o.format == "dmat" ||
+      (o.format.empty() && o.out.size() > 5 && o.out.compare(o.out.size() - 5, 5, ".dmat") == 0))
+    fmt = deform::WeightFormat::Dmat;
+  else if (o.format == "plain")
+    fmt = deform::WeightFormat::Plain;
+  Computed c;
+  const int crc = computeWeights(o, c);
+  if (crc >= 0) return crc;
+  std::string error;
+  if (!deform::writeWeights(o.out, c.loaded.mesh.V, c.W, fmt, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return 1;
+  }
+  printSummary("weights", o, c);
+  return 0;
+}
+
+int deformCommand(int argc, char** argv) {
+  Options o;
+  const int rc = parse(argc, argv, true, o);
+  if (rc >= 0) return rc;
+  // read the handles and the pose first: a bad pose should not cost a BBW solve
+  deform::Handles H;
+  std::string error;
+  if (!deform::readHandles(o.handlesPath, H, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return 2;
+  }
+  deform::Pose pose;
+  if (!deform::readPose(o.posePath, H.count(), pose, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return 2;
+  }
+  Computed c;
+  const int crc = computeWeights(o, c);
+  if (crc >= 0) return crc;
+  const Eigen::MatrixXd A = deform::lbsMatrix(c.loaded.mesh.V, c.W);  // precompute
+  deform::TetMesh out = c.loaded.mesh;
+  out.V = deform::applyPose(A, pose);  // per pose: one product
+  if (!deform::writeTetMesh(o.out, out, error)) {
+    std::cerr << "scadform: " << error << "\n";
+    return 1;
+  }
+  printSummary("deform", o, c);
+  return 0;
+}
+
+const Command kWeights("weights", weightsCommand);
+const Command kDeform("deform", deformCommand);
+
+}  // namespace
+}  // namespace scadform
