@@ -63,7 +63,9 @@ class Value {
   bool isRange() const { return type_ == ValueType::Range; }
   bool isFunction() const { return type_ == ValueType::Function; }
 
-  bool toBool() const;  // OpenSCAD truthiness: false for 0, "", [], undef, false, nan? (as 2021.01)
+  /// OpenSCAD truthiness: false for 0, "", [], undef and false; nan, ranges and functions are
+  /// true (as 2021.01).
+  bool toBool() const;
   double toDouble() const { return num_; }  // only meaningful for Number and Bool
   /// True and sets `out` when this is a number (finite, infinite or nan; not a bool), as
   /// openscad's getDouble.
@@ -118,7 +120,9 @@ Value lessThan(const Value& a, const Value& b, std::string& error);
 /// they report it through `log` at `loc`.
 Value unaryOp(ast::Op op, const Value& v, Log& log, const ast::Location& loc);
 Value binaryOp(ast::Op op, const Value& a, const Value& b, Log& log, const ast::Location& loc);
-/// v[i]: vector and string indexing (index truncated toward zero), undef out of range.
+/// v[i]: vector and string indexing (index truncated toward zero, so -0.5 is 0), undef out
+/// of range or for a non-number index; a range's [0], [1], [2] are its begin, step and end
+/// (openscad 2021.01). Never warns.
 Value indexOp(const Value& v, const Value& index, Log& log, const ast::Location& loc);
 /// v.x / v.y / v.z
 Value memberOp(const Value& v, const std::string& member);
