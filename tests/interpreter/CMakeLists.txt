@@ -33,3 +33,11 @@ foreach(test_source ${scad_eval_tests})
     SCAD_EVAL_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(${test_name} DISCOVERY_TIMEOUT 30)
 endforeach()
+
+# The OpenSCAD-compatible command line (exit codes and .echo against openscad when on PATH).
+if(TARGET scadform)
+  find_program(EVAL_BASH bash REQUIRED)
+  add_test(NAME interpreter/eval_cli
+           COMMAND ${EVAL_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/eval_cli_test.sh $<TARGET_FILE:scadform>)
+  set_tests_properties(interpreter/eval_cli PROPERTIES TIMEOUT 120)
+endif()
