@@ -136,7 +136,8 @@ Geometry evalRotateExtrude(Evaluator& ev, const scad::Node& node) {
   RotateExtrudeParams p;
   fragmentParams(node, &p.fn, &p.fs, &p.fa);
   p.angle = paramOr(node, "angle", 360);
-  if (!std::isfinite(p.angle) || p.angle > 360 || p.angle < -360) p.angle = 360;
+  // openscad turns |angle| >= 360 (and nan) into a full turn.
+  if (!(p.angle > -360 && p.angle < 360)) p.angle = 360;
   Polygon2 child = unitedChildren(ev, node);
   if (child.outlines.empty()) return Geometry::empty();
   PolyMesh m;
