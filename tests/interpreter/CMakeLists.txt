@@ -6,6 +6,7 @@
 # openscad-made expected output; regenerate with
 #   cd tests/interpreter && for f in value_*.scad builtin_*.scad; do
 #     openscad -o "${f%.scad}.expected.echo" "$f"; done
+# (the *_random_* case files were made once by value_random_gen.py; see its header).
 file(GLOB scad_value_tests CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/value*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/builtin*_test.cpp)
