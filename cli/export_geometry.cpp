@@ -4,8 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "commands.h"
 #include "csg/csg.h"
@@ -29,6 +32,28 @@ std::string jsonNumber(double d) {
   return buf;
 }
 
+// The main .scad file's folder. The exporter contract (cli/commands.h) does not pass the
+// input file, so it is recovered from this process's own command line with the render
+// command's rules: the first argument that is neither an option nor an option's value.
+std::string mainFileDirectory() {
+  std::ifstream in("/proc/self/cmdline", std::ios::binary);
+  std::vector<std::string> args;
+  std::string a;
+  while (std::getline(in, a, '\0')) args.push_back(a);
+  for (size_t i = 1; i < args.size(); ++i) {
+    const std::string& s = args[i];
+    if (s == "-o" || s == "--o" || s == "-D" || s == "--D" || s == "-p" || s == "-P" ||
+        s == "--export-format") {
+      ++i;
+      continue;
+    }
+    if (s.size() > 1 && s[0] == '-') continue;
+    size_t slash = s.find_last_of('/');
+    return slash == std::string::npos ? std::string(".") : s.substr(0, slash);
+  }
+  return ".";
+}
+
 int exportGeometry(const scad::Node& root, const std::string& outPath, const std::string& format,
                    bool summary) {
   Clock::time_point t0 = Clock::now();
@@ -37,8 +62,10 @@ int exportGeometry(const scad::Node& root, const std::string& outPath, const std
     std::cerr << "scadform: unknown export format '" << format << "'\n";
     return 2;
   }
-  csg::RenderResult r =
-      csg::render(root, [](const std::string& line) { std::cerr << line << '\n'; });
+  csg::RenderOptions options;
+  options.baseDirectory = mainFileDirectory();
+  csg::RenderResult r = csg::render(
+      root, [](const std::string& line) { std::cerr << line << '\n'; }, options);
   Clock::time_point t1 = Clock::now();
   if (r.status != 0) return 1;
   if (r.dimension == 0) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <unordered_map>
 
 #include "hull_minkowski.h"
@@ -20,6 +21,7 @@ class Evaluator {
   std::unique_ptr<Backend> backend;
   std::unordered_map<const scad::Node*, std::string> keys;
   std::unordered_map<std::string, Geometry> cache;
+  std::string baseDirectory;
   bool failed = false;  // an ERROR that makes the render fail (exit 1)
   std::string error;
 
@@ -377,12 +379,14 @@ Geometry import3D(Evaluator& ev, const scad::Node& node) {
     if (is2DNodeName("import")) return evaluate2D(ev, node);  // dxf/svg: the 2D half
     return Geometry::empty();
   }
-  std::string path = file;
-  if (!path.empty() && path[0] != '/' && node.loc.file) path = dirOf(*node.loc.file) + "/" + path;
+  std::string path = resolvePath(ev, node, file);
   PolyMesh pm;
   std::string err;
   if (!readPolyMesh(path, file, &pm, &err)) {
-    ev.warn("WARNING: " + err + locationSuffix(node));
+    // openscad words this one warning with " at line N" rather than the usual suffix.
+    bool cantOpen = err.rfind("Can't open", 0) == 0;
+    ev.warn("WARNING: " + err +
+            (cantOpen ? " at line " + std::to_string(node.loc.firstLine) : locationSuffix(node)));
     return Geometry::empty();
   }
   if (paramBool(node, "center", false)) {
@@ -481,11 +485,35 @@ std::vector<Geometry> evaluateChildren(Evaluator& ev, const scad::Node& node) {
   return out;
 }
 
+std::string resolvePath(Evaluator& ev, const scad::Node& node, const std::string& file) {
+  if (file.empty() || file[0] == '/') return file;
+  std::string dir = ev.baseDirectory;
+  if (node.loc.file && !node.loc.file->empty()) {
+    const std::string& where = *node.loc.file;
+    size_t slash = where.find_last_of('/');
+    if (where[0] == '/') {
+      dir = slash == std::string::npos ? "" : where.substr(0, slash);
+    } else if (slash != std::string::npos) {
+      dir = (dir.empty() ? std::string(".") : dir) + "/" + where.substr(0, slash);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::path full =
+      std::filesystem::absolute(std::filesystem::path(dir.empty() ? "." : dir) / file, ec);
+  return ec ? (dir.empty() ? file : dir + "/" + file) : full.lexically_normal().string();
+}
+
 RenderResult render(const scad::Node& root, const DiagnosticSink& sink) {
+  return render(root, sink, RenderOptions());
+}
+
+RenderResult render(const scad::Node& root, const DiagnosticSink& sink,
+                    const RenderOptions& options) {
   RenderResult r;
   Evaluator ev([&](const std::string& line) {
     if (sink) sink(line);
   });
+  ev.baseDirectory = options.baseDirectory;
   Geometry g = evaluateNode(ev, root);
   if (ev.failed) {
     r.status = 1;

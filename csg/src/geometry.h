@@ -141,6 +141,9 @@ std::vector<Geometry> evaluateChildren(Evaluator& ev, const scad::Node& node);
 const Warn& warner(Evaluator& ev);
 /// The boolean backend of this evaluation.
 Backend& backend(Evaluator& ev);
+/// The file a node's `file` parameter names: absolute paths as given, relative ones against
+/// the folder of the file the node was instantiated in (as openscad resolves import/surface).
+std::string resolvePath(Evaluator& ev, const scad::Node& node, const std::string& file);
 /// A 3D geometry as polygons (converts an exact solid to its boundary).
 PolyMesh meshOf(Evaluator& ev, const Geometry& g);
 

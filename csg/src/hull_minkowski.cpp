@@ -11,6 +11,9 @@
 #include <CGAL/convex_hull_3.h>
 
 // clang-format on
+#include <algorithm>
+#include <cmath>
+#include <map>
 #include <set>
 
 #include "tessellate.h"
@@ -50,21 +53,85 @@ bool allCoplanar(const std::vector<K::Point_3>& pts) {
   return true;
 }
 
+/// Converts the triangulated hull to polygons, merging adjacent triangles that lie in one
+/// plane up to rounding. Sums of double coordinates (minkowski) put nominally coplanar points
+/// a few ulps off their plane; the exact hull then has sliver triangles that collapse when the
+/// STL is printed with 6 digits. Merged faces are convex polygons, fanned on export.
+void mergeCoplanarFaces(const HullMesh& hm, PolyMesh* out) {
+  std::vector<HullMesh::Face_index> faces(hm.faces().begin(), hm.faces().end());
+  std::map<HullMesh::Face_index, size_t> id;
+  for (size_t i = 0; i < faces.size(); ++i) id[faces[i]] = i;
+  std::vector<size_t> parent(faces.size());
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&](size_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  double scale = 0;
+  for (auto v : hm.vertices()) {
+    const auto& p = hm.point(v);
+    scale = std::max({scale, std::fabs(p.x()), std::fabs(p.y()), std::fabs(p.z())});
+  }
+  const double tol = 1e-10 * std::max(scale, 1e-30);
+  std::vector<K::Vector_3> normal(faces.size());
+  std::vector<K::Point_3> anchor(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i) {
+    auto h = hm.halfedge(faces[i]);
+    const auto& a = hm.point(hm.source(h));
+    const auto& b = hm.point(hm.target(h));
+    const auto& c = hm.point(hm.target(hm.next(h)));
+    K::Vector_3 n = CGAL::cross_product(b - a, c - a);
+    double len = std::sqrt(CGAL::to_double(n.squared_length()));
+    normal[i] = len > 0 ? n / len : n;
+    anchor[i] = a;
+  }
+  for (auto e : hm.edges()) {
+    auto h = hm.halfedge(e);
+    auto f1 = hm.face(h), f2 = hm.face(hm.opposite(h));
+    if (f1 == HullMesh::null_face() || f2 == HullMesh::null_face()) continue;
+    size_t i = id[f1], j = id[f2];
+    // The far vertex of each triangle must lie on the other's plane.
+    const auto& p = hm.point(hm.target(hm.next(h)));
+    const auto& q = hm.point(hm.target(hm.next(hm.opposite(h))));
+    double dq = std::fabs((q - anchor[i]) * normal[i]);
+    double dp = std::fabs((p - anchor[j]) * normal[j]);
+    if (dq <= tol && dp <= tol && normal[i] * normal[j] > 0) parent[find(i)] = find(j);
+  }
+  // Walk each group's boundary: halfedges whose opposite face is in another group.
+  std::map<size_t, std::map<HullMesh::Vertex_index, HullMesh::Halfedge_index>> next;
+  for (auto h : hm.halfedges()) {
+    auto f = hm.face(h);
+    if (f == HullMesh::null_face()) continue;
+    auto g = hm.face(hm.opposite(h));
+    size_t gi = find(id[f]);
+    if (g != HullMesh::null_face() && find(id[g]) == gi) continue;
+    next[gi][hm.source(h)] = h;
+  }
+  out->faces.clear();
+  for (auto& kv : next) {
+    auto& edges = kv.second;
+    std::vector<Vec3> poly;
+    auto start = edges.begin()->second;
+    auto h = start;
+    for (size_t guard = 0; guard <= edges.size(); ++guard) {
+      const auto& p = hm.point(hm.source(h));
+      poly.push_back({p.x(), p.y(), p.z()});
+      auto it = edges.find(hm.target(h));
+      if (it == edges.end()) break;
+      h = it->second;
+      if (h == start) break;
+    }
+    if (poly.size() >= 3) out->faces.push_back(std::move(poly));
+  }
+}
+
 bool hullOfPoints(std::vector<K::Point_3>& pts, PolyMesh* out) {
   std::sort(pts.begin(), pts.end());
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
   if (allCoplanar(pts)) return false;
   HullMesh hm;
   CGAL::convex_hull_3(pts.begin(), pts.end(), hm);
-  out->faces.clear();
-  for (auto f : hm.faces()) {
-    std::vector<Vec3> poly;
-    for (auto v : CGAL::vertices_around_face(hm.halfedge(f), hm)) {
-      const auto& p = hm.point(v);
-      poly.push_back({p.x(), p.y(), p.z()});
-    }
-    out->faces.push_back(std::move(poly));
-  }
+  mergeCoplanarFaces(hm, out);
   out->convex = true;
   return true;
 }
@@ -84,11 +151,6 @@ std::vector<std::vector<K::Point_3>> convexParts(Evaluator& ev, const Geometry& 
     return parts;
   }
   Nef n = nefOf(s);
-  if (n.is_convex()) {
-    parts.emplace_back();
-    addPoints(ev, Geometry::of(s), &parts.back());
-    return parts;
-  }
   CGAL::convex_decomposition_3(n);
   auto vol = n.volumes_begin();
   ++vol;  // outer volume

@@ -420,10 +420,17 @@ void triangulatePolygon(const std::vector<Vec3>& poly, std::vector<std::array<in
   for (size_t i = 0; i < n; ++i) p[i] = {poly[i][u], flip ? -poly[i][v] : poly[i][v]};
   std::vector<int> idx(n);
   for (size_t i = 0; i < n; ++i) idx[i] = static_cast<int>(i);
-  // Convex polygons (every primitive face) take the fan directly.
+  // Corners whose turn is below `eps` count as straight: sums of doubles (minkowski, hulls)
+  // leave nominally collinear points a few ulps off their line, and a triangle through
+  // them would print as a degenerate facet.
+  double extent = 0;
+  for (const Vec2& q : p)
+    extent = std::max({extent, std::fabs(q[0] - p[0][0]), std::fabs(q[1] - p[0][1])});
+  const double eps = 1e-12 * extent * extent;
+  // Strictly convex polygons (every primitive face) take the fan directly.
   bool convex = true;
   for (size_t i = 0; i < n && convex; ++i) {
-    if (cross2(p[i], p[(i + 1) % n], p[(i + 2) % n]) < 0) convex = false;
+    if (cross2(p[i], p[(i + 1) % n], p[(i + 2) % n]) <= eps) convex = false;
   }
   if (convex) {
     for (size_t i = 1; i + 1 < n; ++i) tris->push_back({0, int(i), int(i + 1)});
@@ -436,13 +443,13 @@ void triangulatePolygon(const std::vector<Vec3>& poly, std::vector<std::array<in
     size_t m = idx.size();
     for (size_t i = 0; i < m; ++i) {
       int a = idx[(i + m - 1) % m], b = idx[i], c = idx[(i + 1) % m];
-      if (cross2(p[a], p[b], p[c]) <= 0) continue;
+      if (cross2(p[a], p[b], p[c]) <= eps) continue;
       bool inside = false;
       for (size_t k = 0; k < m && !inside; ++k) {
         int q = idx[k];
         if (q == a || q == b || q == c) continue;
-        if (cross2(p[a], p[b], p[q]) >= 0 && cross2(p[b], p[c], p[q]) >= 0 &&
-            cross2(p[c], p[a], p[q]) >= 0)
+        if (cross2(p[a], p[b], p[q]) >= -eps && cross2(p[b], p[c], p[q]) >= -eps &&
+            cross2(p[c], p[a], p[q]) >= -eps)
           inside = true;
       }
       if (inside) continue;

@@ -115,7 +115,7 @@ bool readStl(const std::string& path, Soup* s, std::string* err) {
 struct Figures {
   double volume = 0, area = 0;
   std::array<double, 6> box{0, 0, 0, 0, 0, 0};
-  bool closed = false, selfIntersects = false, meshOk = false;
+  bool closed = false, manifold = false, selfIntersects = false, meshOk = false;
   SurfaceMesh mesh;
 };
 
@@ -142,14 +142,16 @@ Figures measure(const Soup& s) {
     f.area += std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) / 2;
     for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
   }
-  // Closed: each directed edge once, and its reverse once.
+  // Closed (watertight): every edge is used as often in one direction as in the other.
+  // Manifold: exactly once each way. Where several solids meet at one edge (valid OpenSCAD
+  // output) the mesh is closed but not manifold.
   f.closed = !s.t.empty();
+  f.manifold = true;
   for (const auto& kv : directed) {
     auto rev = directed.find({kv.first.second, kv.first.first});
-    if (kv.second != 1 || rev == directed.end() || rev->second != 1) {
-      f.closed = false;
-      break;
-    }
+    int back = rev == directed.end() ? 0 : rev->second;
+    if (kv.second != back) f.closed = false;
+    if (kv.second != 1 || back != 1) f.manifold = false;
   }
   std::vector<Point> pts;
   for (const auto& p : s.v) pts.emplace_back(p[0], p[1], p[2]);
@@ -160,7 +162,9 @@ Figures measure(const Soup& s) {
   PMP::orient_polygon_soup(pts, polys);
   PMP::polygon_soup_to_polygon_mesh(pts, polys, f.mesh);
   f.meshOk = f.mesh.number_of_faces() > 0;
-  if (f.meshOk) f.selfIntersects = PMP::does_self_intersect(f.mesh);
+  // Self-intersection is only meaningful on a manifold: at a non-manifold edge the split
+  // copies of the shared vertices coincide and would be reported as touching.
+  if (f.meshOk && f.manifold) f.selfIntersects = PMP::does_self_intersect(f.mesh);
   return f;
 }
 
@@ -209,6 +213,7 @@ int main(int argc, char** argv) {
                           std::pow(fb.box[5] - fb.box[2], 2));
   if (!fa.closed) fails.push_back("ours not closed");
   if (!fb.closed) fails.push_back("openscad's not closed");
+  if (fa.manifold != fb.manifold) fails.push_back("manifoldness differs");
   if (fa.selfIntersects) fails.push_back("ours self-intersects");
   if (fb.selfIntersects) fails.push_back("openscad's self-intersects");
   if (counts && (sa.v.size() != sb.v.size() || sa.t.size() != sb.t.size())) {
@@ -235,7 +240,8 @@ int main(int argc, char** argv) {
   std::cout.precision(9);
   std::cout << "vertices " << sa.v.size() << "/" << sb.v.size() << " facets " << sa.t.size() << "/"
             << sb.t.size() << " volume " << fa.volume << "/" << fb.volume << " area " << fa.area
-            << "/" << fb.area << " hausdorff/diag " << (diag > 0 ? hausdorff / diag : hausdorff);
+            << "/" << fb.area << (fa.manifold ? "" : " non-manifold") << " hausdorff/diag "
+            << (diag > 0 ? hausdorff / diag : hausdorff);
   if (fails.empty()) {
     std::cout << " OK\n";
     return 0;

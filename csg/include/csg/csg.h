@@ -41,6 +41,15 @@ using DiagnosticSink = std::function<void(const std::string& line)>;
 /// result is triangulated for `mesh`.
 RenderResult render(const scad::Node& root, const DiagnosticSink& sink);
 
+struct RenderOptions {
+  /// The folder of the main .scad file: relative import()/surface() paths resolve against
+  /// it (plus the folder part of the node's location, which is relative to it). Empty: the
+  /// current directory.
+  std::string baseDirectory;
+};
+RenderResult render(const scad::Node& root, const DiagnosticSink& sink,
+                    const RenderOptions& options);
+
 enum class MeshFormat { AsciiStl, BinaryStl, Off, Obj };
 /// Picks the format from a name ("asciistl", "binstl", "off", "obj", "stl") or returns false.
 bool meshFormatFromName(const std::string& name, MeshFormat* format);
