@@ -2,6 +2,7 @@
 // extrusions, 2D booleans, hull, minkowski and transforms.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "clipper_ops.h"
@@ -37,6 +38,24 @@ Polygon2 unitedChildren(Evaluator& ev, const scad::Node& node) {
   if (polys.empty()) return Polygon2{{}, true};
   if (polys.size() == 1) return ensureSanitized(*polys[0]);
   return clipperBoolean(BoolOp::Union, polys);
+}
+
+// Extrusions whose side walls alone would exceed this many triangles are refused with a
+// warning instead of exhausting memory (a typo like twist=1e9 or $fn=1e6 on a big outline).
+constexpr double kMaxExtrusionFaces = 2e7;
+
+size_t outlinePoints(const Polygon2& p) {
+  size_t n = 0;
+  for (const auto& o : p.outlines) n += o.points.size();
+  return n;
+}
+
+std::string tooManyFaces(const char* what, double faces) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "WARNING: %s() would create %.0f faces (more than %.0f); ignoring it", what, faces,
+                kMaxExtrusionFaces);
+  return buf;
 }
 
 double paramOr(const scad::Node& node, const char* key, double fallback) {
@@ -127,6 +146,11 @@ Geometry evalLinearExtrude(Evaluator& ev, const scad::Node& node) {
   Polygon2 child = unitedChildren(ev, node);
   if (child.outlines.empty() || !(p.height > 0) || !std::isfinite(p.height))
     return Geometry::empty();
+  const double faces = 2.0 * linearExtrudeSlices(child, p) * double(outlinePoints(child));
+  if (faces > kMaxExtrusionFaces) {
+    warner(ev)(tooManyFaces("linear_extrude", faces) + locationSuffix(node.loc));
+    return Geometry::empty();
+  }
   PolyMesh m = linearExtrude(child, p);
   if (m.faces.empty()) return Geometry::empty();
   return Geometry::of(std::move(m));
@@ -140,6 +164,16 @@ Geometry evalRotateExtrude(Evaluator& ev, const scad::Node& node) {
   if (!(p.angle > -360 && p.angle < 360)) p.angle = 360;
   Polygon2 child = unitedChildren(ev, node);
   if (child.outlines.empty()) return Geometry::empty();
+  {
+    double fn = p.fn, fs = p.fs, fa = p.fa, maxX = 0;
+    for (const auto& o : child.outlines)
+      for (const auto& v : o.points) maxX = std::max(maxX, std::fabs(v[0]));
+    const double faces = 2.0 * fragmentsFromR(maxX, fn, fs, fa) * double(outlinePoints(child));
+    if (faces > kMaxExtrusionFaces) {
+      warner(ev)(tooManyFaces("rotate_extrude", faces) + locationSuffix(node.loc));
+      return Geometry::empty();
+    }
+  }
   PolyMesh m;
   std::string error;
   if (!rotateExtrude(child, p, &m, &error)) {

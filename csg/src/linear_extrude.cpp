@@ -19,23 +19,29 @@ namespace {
 constexpr double kGridFine = 0.00000095367431640625;
 constexpr double kPi = 3.14159265358979323846;
 
-int minSlices(double twist) { return std::max(int(std::ceil(twist / 120.0)), 1); }
+// A slice count from a real number, clamped so a huge twist cannot overflow an int.
+int toCount(double x) {
+  if (!(x < kMaxFragments)) return kMaxFragments;
+  return std::max(int(std::ceil(x)), 0);
+}
+
+int minSlices(double twist) { return std::max(toCount(twist / 120.0), 1); }
 
 int helixSlices(double r, double h, double twist, double fn, double fs, double fa) {
   twist = std::fabs(twist);
   const int lo = minSlices(twist);
   if (r < kGridFine || !std::isfinite(fn)) return lo;
-  if (fn > 0) return std::max(int(std::ceil(twist / 360.0 * fn)), lo);
-  const int faSlices = int(std::ceil(twist / fa));
+  if (fn > 0) return std::max(toCount(twist / 360.0 * fn), lo);
+  const int faSlices = toCount(twist / fa);
   const double arc = r * twist * kPi / 180;
-  const int fsSlices = int(std::ceil(std::sqrt(h * h + arc * arc) / fs));
+  const int fsSlices = toCount(std::sqrt(h * h + arc * arc) / fs);
   return std::max(std::min(faSlices, fsSlices), lo);
 }
 
 int diagonalSlices(double delta, double h, double fn, double fs) {
   if (delta < kGridFine || !std::isfinite(fn)) return 1;
-  if (fn > 0) return std::max(int(fn), 1);
-  return std::max(int(std::ceil(std::sqrt(delta * delta + h * h) / fs)), 1);
+  if (fn > 0) return std::max(toCount(std::floor(fn)), 1);
+  return std::max(toCount(std::sqrt(delta * delta + h * h) / fs), 1);
 }
 
 // Length of the planar spiral whose radius goes linearly from r0 to r0*s (s <= 1) while it
@@ -56,11 +62,11 @@ int conicalSlices(double r, double h, double twist, double scale, double fn, dou
   twist = std::fabs(twist);
   const int lo = minSlices(twist);
   if (r < kGridFine || !std::isfinite(fn)) return lo;
-  if (fn > 0) return std::max(int(std::ceil(twist * fn / 360.0)), lo);
-  const int faSlices = int(std::ceil(twist / fa));
+  if (fn > 0) return std::max(toCount(twist * fn / 360.0), lo);
+  const int faSlices = toCount(twist / fa);
   const double s = scale > 1 ? 1 / scale : scale;
   const double p = spiralLength(r, s, twist * kPi / 180);
-  const int fsSlices = int(std::ceil(std::sqrt(h * h + p * p) / fs));
+  const int fsSlices = toCount(std::sqrt(h * h + p * p) / fs);
   return std::max(std::min(faSlices, fsSlices), lo);
 }
 
