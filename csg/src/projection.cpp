@@ -45,6 +45,57 @@ struct PointLess {
   bool operator()(const IntPoint& a, const IntPoint& b) const { return a < b; }
 };
 
+// The section by z=0 in doubles: false when a face lies in the plane or the segments do not
+// close into loops (the caller then goes through Clipper).
+bool exactSection(const PolyMesh& mesh, Polygon2* out) {
+  std::multimap<Vec2, Vec2> next;
+  for (const auto& f : mesh.faces) {
+    if (f.size() < 3) continue;
+    bool allZero = true;
+    for (const auto& v : f) allZero = allZero && v[2] == 0;
+    if (allZero) return false;
+    double nx = 0, ny = 0;
+    for (size_t i = 0; i < f.size(); ++i) {
+      const Vec3 &a = f[i], &b = f[(i + 1) % f.size()];
+      nx += (a[1] - b[1]) * (a[2] + b[2]);
+      ny += (a[2] - b[2]) * (a[0] + b[0]);
+    }
+    std::vector<Vec2> hits;
+    for (size_t i = 0; i < f.size(); ++i) {
+      Vec3 a = f[i], b = f[(i + 1) % f.size()];
+      if ((a[2] >= 0) == (b[2] >= 0)) continue;
+      if (b < a) std::swap(a, b);
+      const double t = a[2] / (a[2] - b[2]);
+      hits.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+    }
+    if (hits.size() != 2 || hits[0] == hits[1]) continue;
+    const double dx = hits[1][0] - hits[0][0], dy = hits[1][1] - hits[0][1];
+    if (dx * -ny + dy * nx < 0) std::swap(hits[0], hits[1]);
+    next.insert({hits[0], hits[1]});
+  }
+  out->outlines.clear();
+  out->sanitized = true;
+  while (!next.empty()) {
+    auto it = next.begin();
+    const Vec2 start = it->first;
+    Outline2 loop;
+    loop.points.push_back(start);
+    Vec2 at = it->second;
+    next.erase(it);
+    while (at != start) {
+      loop.points.push_back(at);
+      auto n = next.find(at);
+      if (n == next.end()) return false;
+      at = n->second;
+      next.erase(n);
+    }
+    if (loop.points.size() < 3) continue;
+    loop.positive = signedArea(loop.points) > 0;
+    out->outlines.push_back(std::move(loop));
+  }
+  return true;
+}
+
 }  // namespace
 
 Polygon2 projectMesh(const PolyMesh& mesh, bool cut) {
@@ -61,6 +112,11 @@ Polygon2 projectMesh(const PolyMesh& mesh, bool cut) {
     }
     return unionPathsNonZero(paths, true);
   }
+
+  // openscad's cut is an exact Nef section that never visits Clipper: when no face lies in
+  // the plane, the chained loops are the result, at full precision and with every crossing
+  // point kept.
+  if (Polygon2 exact; exactSection(mesh, &exact)) return exact;
 
   std::multimap<IntPoint, IntPoint, PointLess> next;
   for (const auto& f : mesh.faces) {
