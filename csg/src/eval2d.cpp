@@ -143,6 +143,9 @@ Geometry evalLinearExtrude(Evaluator& ev, const scad::Node& node) {
       p.scale = {s->list[0].number, s->list[1].number};
     }
   }
+  // openscad extrudes a negative scale component as 0 (towards a point or a line).
+  for (double& s : p.scale)
+    if (!(s > 0)) s = 0;
   Polygon2 child = unitedChildren(ev, node);
   if (child.outlines.empty() || !(p.height > 0) || !std::isfinite(p.height))
     return Geometry::empty();
