@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <string>
 
@@ -166,6 +167,7 @@ struct Computed {
   Eigen::MatrixXd W;
   deform::SolveReport report;
   double seconds = 0;
+  double cpuSeconds = 0;  // all threads (tells the real cost on a loaded machine)
 };
 
 // Loads the mesh and handles and computes (or reads) the weights; -1 to go on, else exit code.
@@ -207,6 +209,7 @@ int computeWeights(Options& o, Computed& c) {
   }
   for (const std::string& w : c.hc.warnings) std::cerr << "scadform: warning: " << w << "\n";
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
   if (!o.weightsPath.empty()) {
     if (!deform::readWeights(o.weightsPath, M.V, c.H.count(), c.W, error)) {
       std::cerr << "scadform: " << error << "\n";
@@ -225,6 +228,7 @@ int computeWeights(Options& o, Computed& c) {
     return 1;
   }
   c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  c.cpuSeconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return -1;
 }
 
@@ -232,10 +236,11 @@ void printSummary(const char* cmd, const Options& o, const Computed& c) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "%s: %lld vertices, %lld tets, %d handles, method %s, %.3f s (mesh %.3f s), "
-                "%d iterations, KKT residual %.3g\n",
+                "%d iterations, KKT residual %.3g, cpu %.3f s\n",
                 cmd, static_cast<long long>(c.loaded.mesh.V.rows()),
                 static_cast<long long>(c.loaded.mesh.T.rows()), c.H.count(), o.method.c_str(),
-                c.seconds, c.loaded.seconds, c.report.iterations, c.report.kkt_residual);
+                c.seconds, c.loaded.seconds, c.report.iterations, c.report.kkt_residual,
+                c.cpuSeconds);
   std::cerr << buf;
 }
 

@@ -88,16 +88,16 @@ bool bbwWeights(const Eigen::MatrixXd& V, const Eigen::MatrixXi& T, const Handle
   for (Eigen::Index k = 0; k < hc.b.size(); ++k) W.row(hc.b(k)) = hc.bc.row(k);
 
   Eigen::MatrixXd X0;
+  std::unique_ptr<BoxQPShared> shared;
   if (nf > 0) {
-    SparseCholesky chol;
-    Eigen::SparseMatrix<double> Alow = A.triangularView<Eigen::Lower>();
-    if (!chol.analyze(Alow) || !chol.factorize(Alow)) {
+    shared.reset(new BoxQPShared(A));
+    if (!shared->ok()) {
       report.message =
           "the bilaplacian restricted to the free vertices is not positive definite (a part of "
           "the mesh without any handle, or degenerate tetrahedra?)";
       return false;
     }
-    X0 = chol.solve(Eigen::MatrixXd(-C));
+    X0 = shared->solve(Eigen::MatrixXd(-C));
     if (!X0.allFinite()) {
       report.message = "unconstrained biharmonic solve produced non-finite values";
       return false;
@@ -137,7 +137,7 @@ bool bbwWeights(const Eigen::MatrixXd& V, const Eigen::MatrixXi& T, const Handle
       for (;;) {
         const int j = next.fetch_add(1);
         if (j >= h) break;
-        if (!solver) solver.reset(new BoxQPSolver(A));
+        if (!solver) solver.reset(new BoxQPSolver(*shared));
         Eigen::VectorXd x = X0.col(j);
         const Eigen::VectorXd c = C.col(j);
         results[j] = solver->solve(c, lo, hi, x, qo);

@@ -145,6 +145,13 @@ class ActiveSetFactor {
     return cm_.status == CHOLMOD_OK;
   }
 
+  /// Starts from a copy of another factor of the same matrix (all variables free).
+  bool copyFrom(const ActiveSetFactor& base) {
+    if (L_) cholmod_free_factor(&L_, &cm_);
+    L_ = cholmod_copy_factor(base.L_, &cm_);
+    return L_ != nullptr && cm_.status == CHOLMOD_OK;
+  }
+
   /// Variable k becomes active (its row/column of the factor become the identity's).
   bool activate(int k) { return cholmod_rowdel(k, nullptr, L_, &cm_) && cm_.status == CHOLMOD_OK; }
 
@@ -249,6 +256,41 @@ double kktResidual(const SpMat& A, const Eigen::VectorXd& c, const Eigen::Vector
 
 // ---------------- BoxQPSolver ----------------
 
+struct BoxQPShared::Impl {
+  const SpMat& A;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;  // old index -> new
+  SpMat Ap;  // perm * A * perm', full symmetric
+  std::unique_ptr<ActiveSetFactor> base;
+  bool ok = false;
+
+  explicit Impl(const SpMat& a) : A(a) {
+    Eigen::AMDOrdering<int> amd;
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+    amd(a, pinv);
+    perm = pinv.inverse();
+    Ap = a.twistedBy(perm);
+    Ap.makeCompressed();
+    base.reset(new ActiveSetFactor(Ap));
+    ok = base->build(std::vector<signed char>(a.rows(), 0));
+  }
+};
+
+BoxQPShared::BoxQPShared(const SpMat& A) : impl_(new Impl(A)) {}
+BoxQPShared::~BoxQPShared() = default;
+bool BoxQPShared::ok() const { return impl_->ok; }
+
+Eigen::MatrixXd BoxQPShared::solve(const Eigen::MatrixXd& B) {
+  Eigen::MatrixXd X(B.rows(), B.cols());
+  Eigen::VectorXd x;
+  for (Eigen::Index j = 0; j < B.cols(); ++j) {
+    const Eigen::VectorXd b = impl_->perm * B.col(j);
+    if (!impl_->ok || !impl_->base->solve(b, x))
+      x = Eigen::VectorXd::Constant(B.rows(), std::numeric_limits<double>::quiet_NaN());
+    X.col(j) = impl_->perm.inverse() * x;
+  }
+  return X;
+}
+
 struct BoxQPSolver::Impl {
   const SpMat& A;             // full symmetric
   SpMat work;                 // lower triangle of A; values rewritten per step
@@ -258,28 +300,20 @@ struct BoxQPSolver::Impl {
   double anorm = 0.0;
   SparseCholesky chol;  // interior point steps
   bool analyzed = false;
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;  // old index -> new
-  SpMat Ap;  // perm * A * perm', full symmetric
-  std::unique_ptr<ActiveSetFactor> factor_;
-  ActiveSetFactor& factor;
-  int updateLimit = 0;
-  double tBuild = 0, tUpdate = 0;  // more active-set changes than this: refactorize
+  BoxQPShared::Impl& sh;
+  const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>& perm;
+  const SpMat& Ap;
+  ActiveSetFactor factor;
+  int updateLimit = 0;  // more active-set changes than this: refactorize
+  int copyLimit = 0;    // at most this many active: start from the shared factor
+  double tBuild = 0, tUpdate = 0;
+  double addFraction = 0.7;  // BoxQPOptions::addFraction of the current solve
 
-  static SpMat permuted(const SpMat& a,
-                        Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>& p) {
-    Eigen::AMDOrdering<int> amd;
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
-    amd(a, pinv);
-    p = pinv.inverse();
-    SpMat out;
-    out = a.twistedBy(p);
-    out.makeCompressed();
-    return out;
-  }
-
-  explicit Impl(const SpMat& a)
-      : A(a), Ap(permuted(a, perm)), factor_(new ActiveSetFactor(Ap)), factor(*factor_) {
+  explicit Impl(BoxQPShared& shared)
+      : A(shared.impl_->A), sh(*shared.impl_), perm(sh.perm), Ap(sh.Ap), factor(Ap) {
+    const SpMat& a = A;
     updateLimit = std::max<int>(50, static_cast<int>(a.rows() / 20));
+    copyLimit = std::max<int>(50, static_cast<int>(a.rows() / 8));
     work = A.triangularView<Eigen::Lower>();
     work.makeCompressed();
     const Eigen::Index n = A.rows();
@@ -349,7 +383,17 @@ struct BoxQPSolver::Impl {
       ++steps;
       if (fresh) {
         const auto tb = std::chrono::steady_clock::now();
-        const bool built = factor.build(sp);
+        // few active variables: copy the shared factor of A and delete their rows; many: a
+        // fresh factorization of A_S is cheaper
+        std::vector<int> act;
+        for (Eigen::Index i = 0; i < n; ++i)
+          if (sp[i]) act.push_back(static_cast<int>(i));
+        bool built = false;
+        if (sh.ok && act.size() <= static_cast<std::size_t>(copyLimit)) {
+          built = factor.copyFrom(*sh.base);
+          for (int k : act) built = built && factor.activate(k);
+        }
+        if (!built) built = factor.build(sp);
         tBuild += std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
         if (!built) {
           why = "factorization failed (matrix not positive definite)";
@@ -374,7 +418,13 @@ struct BoxQPSolver::Impl {
       g += cp;
       const double gs = gscale(c, xp);
       // thresholds: ignore changes the tolerance cannot see, so rounding does not flip sets
-      const double epsx = 0.1 * tol, epsg = 0.1 * tol * gs;
+      const double epsg = 0.1 * tol * gs;
+      // damped additions: only variables violating by at least addFraction of the largest
+      // violation join an active set (all of them once the violations are tiny)
+      double maxViol = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (sp[i] == 0) maxViol = std::max({maxViol, lop(i) - xp(i), xp(i) - hip(i)});
+      const double epsx = std::max(0.1 * tol, addFraction * maxViol);
       toActive.clear();
       toFree.clear();
       bool switched = false;
@@ -542,7 +592,8 @@ struct BoxQPSolver::Impl {
   }
 };
 
-BoxQPSolver::BoxQPSolver(const SpMat& A) : impl_(new Impl(A)) {}
+BoxQPSolver::BoxQPSolver(const SpMat& A) : own_(new BoxQPShared(A)), impl_(new Impl(*own_)) {}
+BoxQPSolver::BoxQPSolver(BoxQPShared& shared) : impl_(new Impl(shared)) {}
 BoxQPSolver::~BoxQPSolver() = default;
 
 BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& lo,
@@ -575,8 +626,13 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
   // warm start already optimal?
   if (kktResidual(s.A, c, lo, hi, x) <= 1e-3 * opt.tolerance) return finish("warm start optimal");
 
+  s.addFraction = opt.addFraction;
   std::vector<signed char> state(n, 0);
-  for (Eigen::Index i = 0; i < n; ++i) state[i] = x(i) < lo(i) ? -1 : x(i) > hi(i) ? 1 : 0;
+  double maxViol = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) maxViol = std::max({maxViol, lo(i) - x(i), x(i) - hi(i)});
+  const double cut = s.addFraction * maxViol;
+  for (Eigen::Index i = 0; i < n; ++i)
+    state[i] = x(i) < lo(i) - cut ? -1 : x(i) > hi(i) + cut ? 1 : 0;
   std::string why;
   const int pdasBudget = std::max(1, opt.maxIterations / 2);
   int rc = s.pdas(c, lo, hi, state, x, pdasBudget, res.pdasIterations, opt.tolerance, why);

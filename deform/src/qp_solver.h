@@ -13,6 +13,12 @@ namespace deform {
 struct BoxQPOptions {
   double tolerance = 1e-8;  ///< relative KKT tolerance (see kktResidual)
   int maxIterations = 200;  ///< factorizations per problem before giving up (reported, not silent)
+  /// Damping of the active-set additions: a step adds only the variables that violate their
+  /// bound by at least this fraction of the largest violation (0: all violators, plain PDAS).
+  /// Releasing is limited by how far multiplier information travels (a ring of vertices per
+  /// step), adding is not, so adding cautiously avoids building a far too large active set that
+  /// must then be released ring by ring. Measured on spot: 0 -> 0.7 halves the work.
+  double addFraction = 0.7;
   bool verbose = false;
 };
 
@@ -35,12 +41,35 @@ struct BoxQPResult {
 double kktResidual(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& c,
                    const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const Eigen::VectorXd& x);
 
+/// What the solvers of one matrix share (read-only once built, so threads may use it together):
+/// A's fill-reducing ordering (AMD) and the LDL' factorization of A itself, from which every
+/// solve starts (a copy, then one row deletion per initially active variable).
+class BoxQPShared {
+ public:
+  /// A must stay alive while this is used.
+  explicit BoxQPShared(const Eigen::SparseMatrix<double>& A);
+  ~BoxQPShared();
+  BoxQPShared(const BoxQPShared&) = delete;
+  BoxQPShared& operator=(const BoxQPShared&) = delete;
+  /// False when A is not positive definite.
+  bool ok() const;
+  /// X = A^-1 B (for B = -C: the unconstrained minimizers). Not thread-safe.
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B);
+  struct Impl;
+
+ private:
+  friend class BoxQPSolver;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// A reusable solver for one matrix A and many (c, lo, hi). Not thread-safe: use one per thread
 /// (each owns its factorization workspaces and keeps its symbolic analysis across solves).
 class BoxQPSolver {
  public:
   /// A must stay alive while the solver is used. Only its lower triangle is read.
   explicit BoxQPSolver(const Eigen::SparseMatrix<double>& A);
+  /// A solver using shared's ordering and base factorization (shared must outlive it).
+  explicit BoxQPSolver(BoxQPShared& shared);
   ~BoxQPSolver();
   BoxQPSolver(const BoxQPSolver&) = delete;
   BoxQPSolver& operator=(const BoxQPSolver&) = delete;
@@ -51,6 +80,7 @@ class BoxQPSolver {
 
  private:
   struct Impl;
+  std::unique_ptr<BoxQPShared> own_;  // declared first: outlives impl_
   std::unique_ptr<Impl> impl_;
 };
 
