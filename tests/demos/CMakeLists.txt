@@ -5,13 +5,14 @@ set(demos ${CMAKE_SOURCE_DIR}/examples/deform)
 set(run bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:scadform>)
 
 add_test(NAME demos/lattice
-  COMMAND ${run} ${demos}/lattice_deform.scad ${demos}/lattice_handles.txt ${demos}/lattice_pose.txt 5)
+  COMMAND ${run} ${demos}/lattice_deform.scad ${demos}/lattice_handles.txt ${demos}/lattice_pose.txt 5 0.1)
 add_test(NAME demos/trivet
   COMMAND ${run} ${CMAKE_SOURCE_DIR}/examples/htree_trivet.scad ${demos}/trivet_handles.txt
-          ${demos}/trivet_pose.txt 5 -- -D size=90 -D depth=3 -D rib=3.5 -D height=5)
+          ${demos}/trivet_pose.txt 5 0.1 -- -D size=90 -D depth=3 -D rib=3.5 -D height=5)
 add_test(NAME demos/frame
   COMMAND ${run} ${SCADFORM_SHARED_DIR}/data/hw3/BBW/frame.stl
-          ${SCADFORM_SHARED_DIR}/data/hw3/BBW/frame_handles.txt ${demos}/frame_pose.txt 3)
+          ${SCADFORM_SHARED_DIR}/data/hw3/BBW/frame_handles.txt ${demos}/frame_pose.txt 5 0.2)
+# (frame is coarse: 46 vertices, so a handle's neighbours are far apart and follow it less closely.)
 # homework.sh end to end on frame: tetra, every weight method, a deform per method.
 add_test(NAME demos/homework_frame
   COMMAND bash ${demos}/homework.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/homework_out frame)

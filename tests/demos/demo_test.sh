@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Runs one deformation demo of examples/deform and checks it against the rest shape.
-#   demo_test.sh SCADFORM IN HANDLES POSE RADIUS [-- RENDER_ARGS...]
+#   demo_test.sh SCADFORM IN HANDLES POSE RADIUS TOL [-- RENDER_ARGS...]
 # IN is a .scad (rendered to STL by scadform first, with RENDER_ARGS such as -D size=90) or a
 # mesh. Runs `scadform deform` with POSE and with the identity pose (same mesh, same vertex
 # order) and compares them with check_deform.awk: surface vertices within RADIUS of each
-# handle follow that handle's transform, and the part visibly bends. Also checks that the
-# comparison fails on an undeformed part, so the test can fail. Exits 77 when IN is absent.
+# handle follow that handle's transform (within TOL times the largest handle displacement)
+# and the part visibly bends. Also checks that the comparison fails on an undeformed part, so
+# the test can fail. Exits 77 when IN is absent.
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
-SCADFORM=$1 IN=$2 HANDLES=$3 POSE=$4 RADIUS=$5
-shift 5
+SCADFORM=$1 IN=$2 HANDLES=$3 POSE=$4 RADIUS=$5 TOL=$6
+shift 6
 [ "${1:-}" = "--" ] && shift
 if [ ! -f "$IN" ]; then echo "SKIP: $IN is absent"; exit 77; fi
 WORK=$(mktemp -d)
@@ -27,9 +28,9 @@ grep -v '^[[:space:]]*\(#.*\)\?$' "$POSE" | sed 's/.*/0 0 0/' >"$WORK/identity.t
   fail "scadform deform failed with $POSE"
 "$SCADFORM" deform "$model" --handles "$HANDLES" --pose "$WORK/identity.txt" -o "$WORK/rest.off" ||
   fail "scadform deform failed with the identity pose"
-awk -f "$HERE/check_deform.awk" -v radius="$RADIUS" -v tol=0.1 \
+awk -f "$HERE/check_deform.awk" -v radius="$RADIUS" -v tol="$TOL" \
   "$HANDLES" "$POSE" "$WORK/rest.off" "$WORK/posed.off" || fail "the deformed part does not follow the pose"
-if awk -f "$HERE/check_deform.awk" -v radius="$RADIUS" -v tol=0.1 \
+if awk -f "$HERE/check_deform.awk" -v radius="$RADIUS" -v tol="$TOL" \
   "$HANDLES" "$POSE" "$WORK/rest.off" "$WORK/rest.off" >/dev/null 2>&1; then
   fail "the check passes on the undeformed part"
 fi
