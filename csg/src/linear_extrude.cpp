@@ -5,8 +5,8 @@
 // The slice count without `slices` was measured against openscad 2021.01 (vertex counts of
 // twisted / scaled extrusions): a helix length for twist, a planar spiral combined with the
 // height for twist with uniform scale (the spiral always shrinking: scale s and 1/s give the
-// same count), a straight diagonal for non-uniform scale, each capped by $fa and floored by
-// ceil(twist/120).
+// same count), a straight diagonal for non-uniform scale without twist; twisted counts are
+// capped by $fa and floored by ceil(twist/120).
 #include <algorithm>
 #include <cmath>
 
@@ -124,9 +124,9 @@ int linearExtrudeSlices(const Polygon2& poly, const LinearExtrudeParams& p) {
   const double r = std::sqrt(r2), d = std::sqrt(d2);
   if (p.hasTwist) {
     if (p.scale[0] == 1 && p.scale[1] == 1) return helixSlices(r, p.height, p.twist, p.fn, fs, fa);
-    if (!uniform)
-      return std::max(diagonalSlices(d, p.height, p.fn, fs),
-                      helixSlices(r, p.height, p.twist, p.fn, fs, fa));
+    // With a twist, a non-uniform scale adds no slices (openscad: twist=10, scale=[3,1]
+    // gives one slice).
+    if (!uniform) return helixSlices(r, p.height, p.twist, p.fn, fs, fa);
     return conicalSlices(r, p.height, p.twist, p.scale[0], p.fn, fs, fa);
   }
   if (!uniform) return diagonalSlices(d, p.height, p.fn, fs);
@@ -178,7 +178,10 @@ PolyMesh linearExtrude(const Polygon2& poly, const LinearExtrudeParams& p) {
         // diagonal of each quad; on a tie, the twist direction decides.
         const double d1 = dist2(bp, tc), d2 = dist2(bc, tp);
         const bool tie = std::fabs(d1 - d2) <= 1e-12 * (d1 + d2);
-        const bool useBcTp = tie ? splitFirst != !positive[oi] : d2 < d1;
+        bool useBcTp = tie ? splitFirst != !positive[oi] : d2 < d1;
+        // Into a top flattened by a zero scale component openscad takes the other diagonal
+        // (measured: twist +-90 and -70 with scale [1,0] / [0,2]).
+        if (k + 1 == slices && (s2[0] == 0 || s2[1] == 0) && !tie) useBcTp = !useBcTp;
         if (useBcTp) {
           addTriangle(&mesh, bp, bc, tp);
           addTriangle(&mesh, bc, tc, tp);
