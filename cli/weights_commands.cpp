@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "deform/deform.h"
+#include "deform_input.h"
 
 namespace scadform {
 namespace {
@@ -21,7 +22,8 @@ const char* kWeightsUsage =
     "                        [--handle-tolerance T] [--tolerance K] [--threads N]\n"
     "                        [--switches S] [--max-faces N] [--voxel-split 5|6] [--voxel D]\n"
     "       scadform weights --vertices V.txt --tets T.txt --handles H.txt -o W.txt ...\n"
-    "  IN: .stl/.off/.obj (TetGen, handles inserted), .mesh, .node/.ele, .vtk, voxel_info.txt\n"
+    "  IN: .scad (rendered), .stl/.off/.obj (TetGen, handles inserted), .mesh, .node/.ele,\n"
+    "      .vtk, voxel_info.txt\n"
     "  --handle-tolerance T: the homework's rule: a handle constrains the vertices within T\n"
     "      of it and nothing else (a handle that constrains none is a warning)\n"
     "  --format: lbs (default; the homework's LBS matrix), dmat (libigl text), plain (#V x #H)\n";
@@ -187,7 +189,7 @@ int computeWeights(Options& o, Computed& c) {
     return 2;
   }
   o.in.handles = geometryOf(c.H);
-  if (!deform::loadTetMeshInput(o.in, c.loaded, error)) {
+  if (!loadDeformInput(o.in, c.loaded, error)) {
     std::cerr << "scadform: " << error << "\n";
     return c.loaded.unreadable ? 2 : 1;
   }

@@ -103,6 +103,30 @@ fi
 expect 0 "deform to .off surface" "$TMP/shift.off" "" -- \
   "$SCADFORM" deform "$BBW/frame.stl" --handles "$BBW/frame_handles.txt" --pose "$TMP/shift.txt" --weights "$TMP/frame.dmat" -o "$TMP/shift.off"
 
+# 3b. a .scad model through the whole pipeline: render, TetGen with handles, BBW, pose
+cat >"$TMP/bar.scad" <<'SCAD'
+// an L-shaped bar: two cubes
+union() {
+  cube([6, 1, 1]);
+  translate([5, 0, 0]) cube([1, 4, 1]);
+}
+SCAD
+printf '3 3 0.5 0.5 0.5 5.5 0.5 0.5 5.5 3.5 0.5 3 0 1 2 0 2 0 2\n' >"$TMP/bar_handles.txt"
+expect 0 "bar.scad bbw" "$TMP/bar_w.txt" "KKT residual" -- \
+  "$SCADFORM" weights "$TMP/bar.scad" --handles "$TMP/bar_handles.txt" --switches pq1.414a0.05 --format plain -o "$TMP/bar_w.txt"
+if [ -s "$TMP/bar_w.txt" ]; then
+  r=$(awk '{ s = 0; for (j = 1; j <= NF; j++) { if ($j < lo || NR == 1 && j == 1) lo = $j; if ($j > hi || NR == 1 && j == 1) hi = $j; s += $j } d = s - 1; if (d < 0) d = -d; if (d > m) m = d } END { printf "%d %g %g %g\n", NR, lo, hi, m }' "$TMP/bar_w.txt")
+  set -- $r
+  if [ "$1" -gt 20 ] && awk -v lo="$2" -v hi="$3" -v m="$4" 'BEGIN { exit !(lo >= 0 && hi <= 1 && m < 1e-12) }'; then
+    ok "bar.scad weights: $1 vertices, bounds [$2, $3], partition of unity within $4"
+  else
+    bad "bar.scad weights: $r"
+  fi
+fi
+printf '0 0 0\n0 0 0\n0 0 2\n' >"$TMP/bar_pose.txt"
+expect 0 "deform bar.scad" "$TMP/bar.stl" "" -- \
+  "$SCADFORM" deform "$TMP/bar.scad" --handles "$TMP/bar_handles.txt" --pose "$TMP/bar_pose.txt" -o "$TMP/bar.stl"
+
 # 4. bad input
 printf '5 3 0 0 0 1 1 1\n' >"$TMP/short.txt"
 printf '1 3 0 0 abc 1 0 0 2 0 2\n' >"$TMP/nonnum.txt"
