@@ -17,19 +17,23 @@ std::string absoluteNormal(const std::string& path) {
   std::error_code ec;
   fs::path p = fs::absolute(fs::path(path), ec);
   if (ec) p = fs::path(path);
-  return p.lexically_normal().string();
+  p = p.lexically_normal();
+  // "/a/b/" (from "/a/b/." or a trailing slash) would compare as /a/b plus an empty part.
+  if (!p.has_filename() && p.has_parent_path() && p != p.root_path()) p = p.parent_path();
+  return p.string();
 }
 
 }  // namespace
 
-Driver::Driver(const std::string& path, const std::vector<std::string>& libraryPath)
+Driver::Driver(const std::string& path, const std::vector<std::string>& libraryPath,
+               const std::string& displayDir)
     : path(path), libraryPath(libraryPath) {
   file = std::make_shared<ast::File>();
   file->path = path;
   SourceFrame main;
   main.absPath = absoluteNormal(path.empty() ? std::string("unnamed.scad") : path);
   main.dir = fs::path(main.absPath).parent_path().string();
-  mainDir = main.dir;
+  mainDir = displayDir.empty() ? main.dir : absoluteNormal(displayDir);
   main.displayName = std::make_shared<const std::string>(
       path.empty() ? std::string() : displayNameFor(main.absPath));
   frames.push_back(std::move(main));

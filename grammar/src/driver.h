@@ -26,7 +26,10 @@ struct SourceFrame {
 
 class Driver {
  public:
-  Driver(const std::string& path, const std::vector<std::string>& libraryPath);
+  /// `displayDir`: the folder file names in locations are relative to ("" = the folder of
+  /// `path`; openscad names every file relative to the main file's folder).
+  Driver(const std::string& path, const std::vector<std::string>& libraryPath,
+         const std::string& displayDir = "");
   ~Driver();
   Driver(const Driver&) = delete;
   Driver& operator=(const Driver&) = delete;

@@ -41,14 +41,35 @@ const std::string& Location::fileName() const {
   return file ? *file : empty;
 }
 
-ParseResult parseText(const std::string& text, const std::string& path,
-                      const std::vector<std::string>& libraryPath) {
-  grammar::Driver driver(path, libraryPath);
+namespace {
+
+ParseResult parseWith(const std::string& text, const std::string& path,
+                      const std::vector<std::string>& libraryPath, const std::string& displayDir) {
+  grammar::Driver driver(path, libraryPath, displayDir);
   driver.run(text);
   ParseResult result;
   if (!driver.failed) result.file = driver.file;
   result.messages = std::move(driver.messages);
   return result;
+}
+
+}  // namespace
+
+ParseResult parseText(const std::string& text, const std::string& path,
+                      const std::vector<std::string>& libraryPath) {
+  return parseWith(text, path, libraryPath, "");
+}
+
+ParseResult parseLibraryFile(const std::string& path, const std::string& mainDir,
+                             const std::vector<std::string>& libraryPath) {
+  std::string text;
+  if (!grammar::readFileText(path, text)) {
+    ParseResult result;
+    result.messages.push_back(
+        {ParseMessage::Severity::Error, "Can't open input file '" + path + "'!"});
+    return result;
+  }
+  return parseWith(text, path, libraryPath, mainDir.empty() ? std::string(".") : mainDir);
 }
 
 ParseResult parseFile(const std::string& path, const std::vector<std::string>& libraryPath) {

@@ -185,3 +185,43 @@ TEST(Include, OpenscadAgreesOnResolution) {
 
 }  // namespace
 }  // namespace scad::test
+
+namespace scad::test {
+namespace {
+
+TEST(Include, LibraryFileNamesAreRelativeToTheMainFolder) {
+  TempDir dir;
+  std::string lib = dir.write("libs/deep/lib.scad", "x = 1;\ninclude <part.scad>\n");
+  dir.write("libs/deep/part.scad", "y = 2;\n");
+  dir.write("src/main.scad", "");
+  for (std::string mainDir : {dir.path() + "/src", dir.path() + "/src/", dir.path() + "/src/."}) {
+    ast::ParseResult r = ast::parseLibraryFile(lib, mainDir);
+    ASSERT_TRUE(r.file);
+    ASSERT_EQ(r.file->scope.assignments.size(), 2u);
+    EXPECT_EQ(r.file->scope.assignments[0].loc.fileName(), "../libs/deep/lib.scad") << mainDir;
+    EXPECT_EQ(r.file->scope.assignments[1].loc.fileName(), "../libs/deep/part.scad") << mainDir;
+  }
+  ast::ParseResult own = ast::parseFile(lib);
+  ASSERT_TRUE(own.file);
+  EXPECT_EQ(own.file->scope.assignments[0].loc.fileName(), "lib.scad");
+  EXPECT_FALSE(ast::parseLibraryFile(dir.path() + "/nope.scad", dir.path()).file);
+}
+
+// openscad names a used library's file relative to the main file's folder.
+TEST(Include, OpenscadNamesLibraryFilesFromTheMainFolder) {
+  if (!haveOpenscad()) GTEST_SKIP() << "openscad not on PATH";
+  TempDir dir;
+  std::string lib = dir.write("libs/deep/lib.scad", "module m() echo(unknown_here);\n");
+  dir.write("src/main.scad", "use <../libs/deep/lib.scad>\nm();\n");
+  std::string echo = runOpenscad(dir.path() + "/src", "main.scad");
+  ast::ParseResult r = ast::parseLibraryFile(lib, dir.path() + "/src");
+  ASSERT_TRUE(r.file);
+  const auto& body = *r.file->scope.modules.at(0)->body;
+  const auto& id = body.children.at(0)->args.at(0).expr;
+  std::string want = "WARNING: Ignoring unknown variable 'unknown_here' in file " +
+                     id->loc.fileName() + ", line " + std::to_string(id->loc.firstLine);
+  EXPECT_NE(echo.find(want), std::string::npos) << echo;
+}
+
+}  // namespace
+}  // namespace scad::test

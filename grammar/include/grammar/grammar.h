@@ -186,6 +186,13 @@ ParseResult parseText(const std::string& text, const std::string& path,
 /// Reads and parses a file. A missing file is an Error message.
 ParseResult parseFile(const std::string& path, const std::vector<std::string>& libraryPath = {});
 
+/// Reads and parses a `use`d library. File names in its locations are relative to `mainDir`,
+/// the main file's folder, as openscad prints them (a library found through OPENSCADPATH at
+/// /lib/x.scad, used from /work/m.scad, is "../lib/x.scad"); parseFile would name it
+/// relative to its own folder ("x.scad").
+ParseResult parseLibraryFile(const std::string& path, const std::string& mainDir,
+                             const std::vector<std::string>& libraryPath = {});
+
 /// Reads and parses the main file as openscad does: the file's text, then "\n\x03\n" (the
 /// marker openscad puts there), then each command-line assignment (`-D a=1`, given here as
 /// "a=1") followed by ";\n", so line numbers of errors in -D text match openscad's. A missing
