@@ -9,6 +9,9 @@
  *   next character kept; a raw newline inside a string is dropped.
  * - `include <f>` pushes f's text in place; `use <f>` becomes a TOK_USE token.
  * - \x03 is the marker openscad puts between the main file and the -D assignments.
+ * - Lines: a carriage return in whitespace also starts a line for node locations, while error
+ *   messages count newlines only (openscad keeps those two counts). Text after a NUL byte is
+ *   ignored (openscad reads the file as a C string).
  */
 %option reentrant noyywrap nounput noinput never-interactive nodefault 8bit warn
 %option prefix="scadyy"
