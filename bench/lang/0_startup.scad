@@ -1,0 +1,2 @@
+// Baseline: process start-up and one echo, to read the other rows against.
+echo("startup");
