@@ -67,13 +67,15 @@ for w in *.scad; do
   case "$o$s" in *n/a* | *failed*) ;; *)
     ratio=$(div "$o" "$s")
     cratio=$(div "$oc" "$sc")
-    tot_o=$(add "$tot_o" "$o") tot_s=$(add "$tot_s" "$s")
-    tot_oc=$(add "$tot_oc" "$oc") tot_sc=$(add "$tot_sc" "$sc") ;;
+    case "$name" in 0_*) ;; *) # baselines (0_*) stay out of the total
+      tot_o=$(add "$tot_o" "$o") tot_s=$(add "$tot_s" "$s")
+      tot_oc=$(add "$tot_oc" "$oc") tot_sc=$(add "$tot_sc" "$sc") ;;
+    esac ;;
   esac
   echo "| $name | $o | $s | $ratio | $oc | $sc | $cratio | $same |"
 done
 if [ "$tot_s" != 0 ]; then
-  printf '| **total** | %.3f | %.3f | %s | %.3f | %.3f | %s | |\n' "$tot_o" "$tot_s" "$(div "$tot_o" "$tot_s")" \
+  printf '| **total** (without baselines) | %.3f | %.3f | %s | %.3f | %.3f | %s | |\n' "$tot_o" "$tot_s" "$(div "$tot_o" "$tot_s")" \
     "$tot_oc" "$tot_sc" "$(div "$tot_oc" "$tot_sc")"
 fi
 if [ $have_scadform = 0 ]; then echo; echo "scadform not built at $scadform: only openscad timed."; fi
