@@ -1,0 +1,2 @@
+// assert with more arguments than it takes.
+assert(false, "a", "b");

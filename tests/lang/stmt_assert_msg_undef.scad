@@ -1,0 +1,2 @@
+// A failing assert whose message is undef.
+assert([], undef);

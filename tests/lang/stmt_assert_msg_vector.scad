@@ -1,0 +1,2 @@
+// A failing assert whose message is a vector.
+assert(false, [1, "a"]);

@@ -1,0 +1,2 @@
+// assert with named arguments.
+assert(condition = false, message = "named");

@@ -1,0 +1,2 @@
+// assert with named arguments in the other order.
+assert(message = "named first", condition = false);
