@@ -1,0 +1,2 @@
+// if without a condition.
+if () echo("no condition");

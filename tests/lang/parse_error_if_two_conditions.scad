@@ -1,0 +1,2 @@
+// if with two conditions.
+if (true, false) echo("two conditions");
