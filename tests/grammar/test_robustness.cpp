@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <random>
+#include <set>
 #include <thread>
 
 #include "ast_print.h"
@@ -87,7 +88,13 @@ TEST(Robustness, DeepNestingNeverCrashes) {
 TEST(Robustness, DepthLimitMatchesOpenscad) {
   if (!haveOpenscad()) GTEST_SKIP() << "openscad not on PATH";
   TempDir dir;
+  // Forms with different costs in parser states per level (openscad takes about a second on
+  // each 20000-deep file, so not all of kDeep).
+  const std::set<std::string> checked = {
+      "parens",   "powers",  "lets",    "blocks", "children",     "ifs",
+      "else_ifs", "modules", "indexes", "commas", "child_blocks", "statements_in_block"};
   for (const auto& d : kDeep) {
+    if (!checked.count(d.name)) continue;
     if (parses(d.make(30000))) continue;  // no limit (left recursion): nothing to compare
     int lo = 1, hi = 30000;               // parses(lo), !parses(hi)
     while (hi - lo > 1) {
