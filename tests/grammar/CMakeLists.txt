@@ -14,3 +14,8 @@ target_link_libraries(grammar_tests PRIVATE scad_grammar GTest::gtest_main Threa
 target_compile_definitions(grammar_tests PRIVATE
   GRAMMAR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(grammar_tests DISCOVERY_TIMEOUT 30)
+
+# A command-line parse check, used by fuzz_compare.py (a differential test against openscad
+# that is run by hand, not by ctest: it takes about a second per input).
+add_executable(grammar_parse_check parse_check.cpp)
+target_link_libraries(grammar_parse_check PRIVATE scad_grammar)
