@@ -1,0 +1,3 @@
+a = 1;
+include <inc/unterminated_comment.scad>
+b = 2;

@@ -1,0 +1,3 @@
+a = 1;
+include <inc/unterminated_include.scad>
+b = 2;

@@ -1,0 +1,3 @@
+a = 1;
+include <inc/unterminated_string.scad>
+b = 2;
