@@ -15,10 +15,15 @@ namespace {
 
 // Stack budget, calibrated against openscad 2021.01 on Debian (8 MB stack): a plain
 // recursive function fails at a depth of about 8,600 calls, a recursive module whose body is
-// an `if` at about 3,460 levels (two instantiations per level).
+// an `if` at about 3,460 levels (two instantiations per level), calls nested in arguments
+// (f(f(f(...)))) at about 690.
 constexpr long kStackBudget = 8600L * 100;
 constexpr int kFunctionUnits = 100;
-constexpr int kModuleUnits = 124;
+constexpr int kModuleUnits = 124;  // per instantiation (user module, if, for, ...)
+// Evaluating call arguments: openscad fails near 684 calls nested in each other's arguments,
+// and near 4,600 levels of a recursion through a builtin's arguments (concat(f(n - 1), ...)).
+constexpr int kArgumentUnits = 1157;
+constexpr int kBuiltinArgumentUnits = 87;
 // Expression nesting beyond this depth is an error rather than a native stack overflow.
 constexpr int kMaxExprDepth = 200000;
 // openscad's limits on loops.
@@ -82,6 +87,8 @@ Evaluator::Evaluator(Log& log, std::string mainFile) : log_(log), mainFile_(std:
   symFs = intern("$fs");
   symChildren = intern("$children");
   symParentModules = intern("$parent_modules");
+  symParentModule = intern("parent_module");
+  symIsUndef = intern("is_undef");
 }
 
 Sym Evaluator::intern(const std::string& name) {
@@ -692,8 +699,11 @@ void Evaluator::doAssert(const ast::AssignmentList& args, const ContextPtr& c,
       cond = &a;
     } else if (a.name == "message") {
       msg = &a;
+    } else if (a.name[0] != '$') {
+      log_.warning("variable " + a.name + " not specified as parameter", loc);
     }
   }
+  if (positional > 2) log_.warning("Too many unnamed arguments supplied", loc);
   if (!cond || !cond->expr) {
     log_.warning("Ignoring unknown variable 'condition'", loc);
     fail("Assertion failed", loc);
@@ -705,8 +715,10 @@ void Evaluator::doAssert(const ast::AssignmentList& args, const ContextPtr& c,
   text += "' failed";
   if (msg && msg->expr) {
     Value m = eval(*msg->expr, c);
-    text += ": ";
-    text += m.toEchoString();
+    if (!m.isUndef()) {
+      text += ": ";
+      text += m.toEchoString();
+    }
   }
   fail(text, loc);
 }
@@ -714,6 +726,8 @@ void Evaluator::doAssert(const ast::AssignmentList& args, const ContextPtr& c,
 Arguments Evaluator::evalArguments(const ast::AssignmentList& args, const ContextPtr& c) {
   Arguments out;
   out.reserve(args.size());
+  stackUnits_ += kBuiltinArgumentUnits;
+  UnitsGuard units{stackUnits_, kBuiltinArgumentUnits};
   for (const ast::Assignment& a : args)
     out.push_back(CallArgument{a.name, a.expr ? eval(*a.expr, c) : Value()});
   return out;
@@ -754,8 +768,8 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
     if (maybeFunction(s))
       if (const ast::FunctionDefinition* def = findFunction(s, *c, where))
         return callFunction(def->name, def->params, def->body.get(), where, e, c, def->loc);
-    if (callee.text == "parent_module") return callParentModule(evalArguments(e.args, c), e.loc);
-    if (callee.text == "is_undef" && e.args.size() == 1 && e.args[0].expr &&
+    if (s == symParentModule) return callParentModule(evalArguments(e.args, c), e.loc);
+    if (s == symIsUndef && e.args.size() == 1 && e.args[0].expr &&
         e.args[0].expr->kind == ast::ExprKind::Identifier) {
       // openscad looks the variable up silently here.
       const ast::Expr& id = *e.args[0].expr;
@@ -782,10 +796,17 @@ void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
                                const ConstContextPtr& defCtx, const ast::AssignmentList& callArgs,
                                const ContextPtr& caller, const ast::Location& callLoc) {
   // Defaults first, evaluated in the definition's context (they do not see other parameters).
+  // A literal default of a parameter that the call passes by position cannot print anything,
+  // so it is not evaluated at all.
   ContextPtr defMutable = std::const_pointer_cast<Context>(defCtx);
-  for (const ast::Assignment& p : params) {
+  size_t positionalGiven = 0;
+  for (const ast::Assignment& a : callArgs)
+    if (a.name.empty()) ++positionalGiven;
+  for (size_t k = 0; k < params.size(); ++k) {
+    const ast::Assignment& p = params[k];
     Sym s = sym(p.name);
-    fc.add(s, p.expr ? eval(*p.expr, defMutable) : Value(), isDollar(s));
+    bool skip = k < positionalGiven && p.expr && isLiteralNumber(*p.expr);
+    fc.add(s, p.expr && !skip ? eval(*p.expr, defMutable) : Value(), isDollar(s));
   }
   // Resolve call arguments to parameter names, with openscad's warnings.
   fc.vars.reserve(params.size() + 2);
@@ -843,6 +864,8 @@ void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
       }
     }
   }
+  stackUnits_ += kArgumentUnits;
+  UnitsGuard units{stackUnits_, kArgumentUnits};
   for (const auto& r : resolved) {
     Value v = r.second->expr ? eval(*r.second->expr, caller) : Value();
     fc.set(r.first, std::move(v), isDollar(r.first));
@@ -964,6 +987,10 @@ void Evaluator::instantiate(const ast::ModuleInstantiation& inst, const ContextP
       instantiateUserModule(*def, where, inst, c, out);
       return;
     }
+    // Builtin and control instantiations take native stack in openscad too; they count
+    // towards the limit that user modules and functions check.
+    stackUnits_ += kModuleUnits;
+    UnitsGuard units{stackUnits_, kModuleUnits};
     if (n == "if") {
       Value cond = inst.args.empty() || !inst.args[0].expr ? Value() : eval(*inst.args[0].expr, c);
       // openscad's .csg has a group for a taken branch (even empty), nothing for a false

@@ -257,7 +257,7 @@ class Evaluator {
 
  public:
   // Frequently used symbols.
-  Sym symFn, symFa, symFs, symChildren, symParentModules;
+  Sym symFn, symFa, symFs, symChildren, symParentModules, symParentModule, symIsUndef;
 };
 
 }  // namespace scad
