@@ -20,3 +20,6 @@ endforeach()
 add_test(NAME lang/live
          COMMAND ${BASH_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/run_live.sh ${lang_scadform} 2)
 set_tests_properties(lang/live PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS "lang;live")
+
+add_test(NAME lang/selftest COMMAND ${BASH_PROGRAM} ${CMAKE_CURRENT_SOURCE_DIR}/selftest.sh)
+set_tests_properties(lang/selftest PROPERTIES TIMEOUT 60 LABELS lang)
