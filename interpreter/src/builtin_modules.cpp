@@ -212,6 +212,8 @@ NodePtr cylinder(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argu
   Args a(ev, inst, args, {"h", "r1", "r2", "center"}, {"r", "d", "d1", "d2"});
   if ((a.has("r") && (a.has("r1") || a.has("r2"))) || (a.has("d") && (a.has("d1") || a.has("d2"))))
     ev.log().warning("Cylinder parameters ambiguous", inst.loc);
+  if (a.has("d") && a.has("r"))
+    ev.log().warning("Ignoring radius variable 'r' as diameter 'd' is defined too.", inst.loc);
   double h = a.number("h", 1);
   double r = a.has("d") ? a.number("d", 2) / 2 : a.number("r", 1);
   double r1 = a.has("d1") ? a.number("d1", 2) / 2 : a.number("r1", r);
@@ -270,6 +272,8 @@ NodePtr square(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
 NodePtr circle(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                const ContextPtr&) {
   Args a(ev, inst, args, {"r"}, {"d"});
+  if (a.has("d") && a.has("r"))
+    ev.log().warning("Ignoring radius variable 'r' as diameter 'd' is defined too.", inst.loc);
   double r = a.has("d") ? a.number("d", 2) / 2 : a.number("r", 1);
   auto n = node("circle");
   addFragments(ev, *n, &inst);
@@ -420,6 +424,10 @@ NodePtr rotate(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
   Args a(ev, inst, args, {"a", "v"}, {});
   Matrix m = identity();
   const Value* av = a.get("a");
+  if (av && av->isVector() && a.has("v"))
+    ev.log().warning("When parameter a is supplied as vector, v is ignored rotate(a=" +
+                         av->toEchoString() + ", v=" + a.get("v")->toEchoString() + ")",
+                     inst.loc);
   {
     double d;
     if (!av || !(av->isVector() || av->getDouble(d)))
@@ -573,6 +581,14 @@ NodePtr offset(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
 template <const char* Name>
 NodePtr plain(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments&,
               const ContextPtr& ctx) {
+  return withChildren(node(Name), ev, inst, ctx);
+}
+
+// Like plain, with openscad's argument check (hull warns about arguments, union does not).
+template <const char* Name>
+NodePtr checked(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                const ContextPtr& ctx) {
+  Args a(ev, inst, args, {}, {});
   return withChildren(node(Name), ev, inst, ctx);
 }
 
@@ -892,7 +908,7 @@ BuiltinModule findBuiltinModule(const std::string& name) {
       {"union", plain<kUnion>},
       {"difference", plain<kDifference>},
       {"intersection", plain<kIntersection>},
-      {"hull", plain<kHull>},
+      {"hull", checked<kHull>},
       {"group", plain<kGroup>},
       {"minkowski", withConvexity<kMinkowski, 0>},
       {"render", withConvexity<kRender, 1>},

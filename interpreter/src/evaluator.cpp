@@ -336,6 +336,8 @@ bool Evaluator::iterate(const Value& v, const ast::Location& loc, F&& f) {
     case ValueType::Range: {
       const RangeValue& r = v.range();
       uint64_t n = r.numValues();
+      // openscad's 32-bit step count wraps to a single value for astronomically long ranges.
+      if (r.step != 0 && (r.end - r.begin) / r.step >= 9223372036854775808.0) n = 1;
       if (n >= kMaxLoopElements) {
         log_.warning("Bad range parameter in for statement: too many elements (" +
                          std::to_string(printedElementCount(n)) + ")",
@@ -735,6 +737,10 @@ Arguments Evaluator::evalArguments(const ast::AssignmentList& args, const Contex
 
 Value Evaluator::callParentModule(const Arguments& args, const ast::Location& loc) {
   double n = 1;
+  if (args.size() > 1) {
+    log_.warning("parent_module() number of parameters does not match", loc);
+    return Value();
+  }
   if (!args.empty()) {
     if (!args[0].value.getDouble(n)) return Value();
   }
