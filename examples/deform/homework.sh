@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The homework's BBW scenarios on frame, spot, tyra and bunny (read from ../shared/data/hw3/BBW,
-# never copied): tetrahedralize with the handles inserted, compute the weights with every
-# method (nearest, linear, BBW, BBW without bounds, BBW without normalization), and deform
-# with this folder's MODEL_pose.txt using each method's weights.
+# never copied): tetrahedralize once with the handles inserted (MODEL.mesh), compute the weights
+# on that mesh with every method (nearest, linear, BBW, BBW without bounds, BBW without
+# normalization), and deform it with this folder's MODEL_pose.txt using each method's weights
+# (OUT_DIR/MODEL_deformed_METHOD.off, the deformed boundary surface).
 #
 #   examples/deform/homework.sh [BUILD_DIR] [OUT_DIR] [MODEL ...]
 #
@@ -28,7 +29,7 @@ run() {
   local name=$1; shift
   local t0 t1
   t0=$(date +%s.%N)
-  if ! "$@" 2>"$OUT/$name.log"; then
+  if ! "$@" >"$OUT/$name.log" 2>&1; then
     echo "FAILED: $*" >&2; cat "$OUT/$name.log" >&2; exit 1
   fi
   t1=$(date +%s.%N)
@@ -42,16 +43,16 @@ for m in "${MODELS[@]}"; do
   echo "== $m"
   run "${m}_tetra" "$SCADFORM" tetra "$in" --handles "$h" -o "$OUT/$m.mesh"
   for method in nearest linear bbw; do
-    run "${m}_weights_$method" "$SCADFORM" weights "$in" --handles "$h" --method $method \
+    run "${m}_weights_$method" "$SCADFORM" weights "$OUT/$m.mesh" --handles "$h" --method $method \
       -o "$OUT/${m}_$method.dmat"
   done
   # Homework questions 3.1 (no [0,1] bounds) and 3.2 (no row normalization).
-  run "${m}_weights_bbw_nobounds" "$SCADFORM" weights "$in" --handles "$h" --no-bounds \
+  run "${m}_weights_bbw_nobounds" "$SCADFORM" weights "$OUT/$m.mesh" --handles "$h" --no-bounds \
     -o "$OUT/${m}_bbw_nobounds.dmat"
-  run "${m}_weights_bbw_nonorm" "$SCADFORM" weights "$in" --handles "$h" --no-normalize \
+  run "${m}_weights_bbw_nonorm" "$SCADFORM" weights "$OUT/$m.mesh" --handles "$h" --no-normalize \
     -o "$OUT/${m}_bbw_nonorm.dmat"
   for w in nearest linear bbw bbw_nobounds bbw_nonorm; do
-    run "${m}_deform_$w" "$SCADFORM" deform "$in" --handles "$h" --pose "$pose" \
+    run "${m}_deform_$w" "$SCADFORM" deform "$OUT/$m.mesh" --handles "$h" --pose "$pose" \
       --weights "$OUT/${m}_$w.dmat" -o "$OUT/${m}_deformed_$w.off"
   done
   # frame also has the homework's own tet mesh and reference weights: the homework's handle
