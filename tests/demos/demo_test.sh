@@ -5,8 +5,9 @@
 # mesh. Runs `scadform deform` with POSE and with the identity pose (same mesh, same vertex
 # order) and compares them with check_deform.awk: surface vertices within RADIUS of each
 # handle follow that handle's transform (within TOL times the largest handle displacement)
-# and the part visibly bends. Also checks that the comparison fails on an undeformed part, so
-# the test can fail. Exits 77 when IN is absent.
+# and the part visibly bends. Also checks that the comparison fails on an undeformed part and
+# on a part deformed by the wrong pose (POSE's lines rotated by one), so the test can fail.
+# Exits 77 when IN is absent.
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 SCADFORM=$1 IN=$2 HANDLES=$3 POSE=$4 RADIUS=$5 TOL=$6
@@ -33,5 +34,14 @@ awk -f "$HERE/check_deform.awk" -v radius="$RADIUS" -v tol="$TOL" \
 if awk -f "$HERE/check_deform.awk" -v radius="$RADIUS" -v tol="$TOL" \
   "$HANDLES" "$POSE" "$WORK/rest.off" "$WORK/rest.off" >/dev/null 2>&1; then
   fail "the check passes on the undeformed part"
+fi
+# The wrong pose: handle j gets handle j+1's transform.
+grep -v '^[[:space:]]*\(#.*\)\?$' "$POSE" | sed 's/#.*//' | awk '{ l[NR] = $0 } END {
+  for (i = 1; i <= NR; i++) print l[i % NR + 1] }' >"$WORK/wrong.txt"
+"$SCADFORM" deform "$model" --handles "$HANDLES" --pose "$WORK/wrong.txt" -o "$WORK/wrong.off" ||
+  fail "scadform deform failed with the rotated pose"
+if awk -f "$HERE/check_deform.awk" -v radius="$RADIUS" -v tol="$TOL" \
+  "$HANDLES" "$POSE" "$WORK/rest.off" "$WORK/wrong.off" >/dev/null 2>&1; then
+  fail "the check passes on a part deformed by the wrong pose"
 fi
 echo "demo passed: $(basename "$POSE")"
