@@ -20,3 +20,10 @@ set_tests_properties(demos/lattice demos/trivet demos/frame demos/homework_frame
   SKIP_RETURN_CODE 77 TIMEOUT 300)
 set_tests_properties(demos/homework_frame PROPERTIES
   ENVIRONMENT "SCADFORM=$<TARGET_FILE:scadform>;SHARED_DIR=${SCADFORM_SHARED_DIR}")
+
+# The lattice variant the demo deforms is an example too: it renders without warnings in
+# scadform and in openscad, with matching geometry (tests/examples' comparison).
+add_test(NAME demos/lattice_deform_vs_openscad
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/examples/example_test.sh $<TARGET_FILE:scadform>
+          $<TARGET_FILE:stl_compare> ${demos}/lattice_deform.scad)
+set_tests_properties(demos/lattice_deform_vs_openscad PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
