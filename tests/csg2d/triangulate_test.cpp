@@ -52,3 +52,20 @@ TEST(Triangulate, IslandInsideAHole) {
   ASSERT_EQ(all.outlines.size(), 3u);
   checkTriangulation(all, 1, 2);
 }
+
+TEST(Triangulate, OutlinesTouchingAtAVertex) {
+  // Two squares meeting at one corner: Clipper keeps two outlines sharing a point.
+  Polygon2 a = makeSquare(1, 1, false);
+  Mat4 m = identity4();
+  m[0][3] = 1;
+  m[1][3] = 1;
+  const Polygon2 b = transformPolygon(makeSquare(1, 1, false), m);
+  const Polygon2 u = clipperBoolean(BoolOp::Union, {&a, &b});
+  std::vector<Vec2> v;
+  std::vector<std::array<int, 3>> t;
+  ASSERT_TRUE(triangulate(u, &v, &t));
+  double sum = 0;
+  for (const auto& tri : t) sum += signedArea({v[tri[0]], v[tri[1]], v[tri[2]]});
+  EXPECT_NEAR(sum, 2.0, 1e-12);
+  EXPECT_EQ(t.size(), 4u);
+}
