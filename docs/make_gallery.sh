@@ -5,10 +5,11 @@
 #
 #   docs/make_gallery.sh [BUILD_DIR]      (BUILD_DIR defaults to ./build)
 #
-# Writes docs/img/gallery_*.png. The models are rendered to STL and tetrahedralized by scadform
-# first (the viewer takes the tet mesh); the lattice goes through examples/deform/lattice_deform.scad, the same part
-# with its rim overlapping the layers by 0.05 mm, because the flush lattice's exported surface
-# has T-junctions the viewer's tetrahedralizer rejects (see examples/deform/README.md).
+# Writes docs/img/gallery_*.png. Each parameter set becomes a small .scad that includes the
+# example and assigns the set's values (as -D would), which `scadform tetra` renders and
+# tetrahedralizes in memory; the viewer then shows that tet mesh. (Going through an STL file
+# does not work for the lattice: the STL's 6-digit coordinates leave T-junctions where the
+# holes meet the rim, and the tetrahedralizer rejects the surface.)
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$REPO/build}
@@ -22,13 +23,13 @@ WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 mkdir -p "$IMG"
 
-# sets JSON: "name -D k=v -D k=v ..." per parameter set of a customizer file.
+# sets JSON: "name k=v k=v ..." per parameter set of a customizer file.
 sets() {
   awk '/^[ \t]*"[^"]+"[ \t]*:[ \t]*\{/ && !/parameterSets/ {
     line = $0; gsub(/[{},"]/, " ", line); n = split(line, a, /[ \t:]+/); out = ""
     for (i = 1; i <= n; i++) if (a[i] != "") out = out (out == "" ? "" : " ") a[i]
     n = split(out, b, " "); s = b[1]
-    for (i = 2; i + 1 <= n; i += 2) s = s " -D " b[i] "=" b[i + 1]
+    for (i = 2; i + 1 <= n; i += 2) s = s " " b[i] "=" b[i + 1]
     print s
   }' "$1"
 }
@@ -47,39 +48,38 @@ view() {
 
 ANGLE='camera pitch -55\ncamera yaw 25'
 
-# Each parameter set of each example.
-render() {  # render SCAD OUT.stl DEFINES...
-  local scad=$1 out=$2; shift 2
-  "$SCADFORM" "$scad" "$@" -q -o "$out" || { echo "scadform failed on $scad $*" >&2; exit 1; }
-}
-# mesh IN.stl: prints the path of IN's tet mesh, made without simplifying the surface (the
-# viewer simplifies a surface of more than 10000 triangles, and on fine_lace that makes it
-# self-intersect).
+# mesh NAME SCAD [HANDLES] k=v ...: writes WORK/NAME.scad (SCAD included, then the values) and
+# its tet mesh WORK/NAME.mesh; the surface is not simplified (the viewer would simplify one of
+# more than 10000 triangles, and on fine_lace that makes it self-intersect).
 mesh() {
-  "$SCADFORM" tetra "$1" --max-faces 0 -o "${1%.stl}.mesh" >/dev/null 2>&1 ||
-    { echo "scadform tetra failed on $1" >&2; exit 1; }
-  basename "${1%.stl}.mesh"
+  local name=$1 scad=$2 handles=()
+  shift 2
+  if [ $# -gt 0 ] && [ -f "$1" ]; then handles=(--handles "$1"); shift; fi
+  { echo "include <$scad>"; for kv in "$@"; do echo "${kv%%=*} = ${kv#*=};"; done; } >"$WORK/$name.scad"
+  "$SCADFORM" tetra "$WORK/$name.scad" "${handles[@]}" --max-faces 0 -o "$WORK/$name.mesh" \
+    >"$WORK/$name.tetra.log" 2>&1 ||
+    { cat "$WORK/$name.tetra.log" >&2; echo "scadform tetra failed on $name" >&2; exit 1; }
 }
-while read -r name defines; do
+
+# Each parameter set of each example.
+while read -r name values; do
   # shellcheck disable=SC2086
-  render "$REPO/examples/deform/lattice_deform.scad" "$WORK/lattice_$name.stl" $defines
-  m=$(mesh "$WORK/lattice_$name.stl")
-  view "lattice_$name" "$m" "$ANGLE"
+  mesh "lattice_$name" "$REPO/examples/parametric_lattice.scad" $values
+  view "lattice_$name" "lattice_$name.mesh" "$ANGLE"
 done < <(sets "$REPO/examples/parametric_lattice.json")
-while read -r name defines; do
+while read -r name values; do
   # shellcheck disable=SC2086
-  render "$REPO/examples/htree_trivet.scad" "$WORK/trivet_$name.stl" $defines
-  m=$(mesh "$WORK/trivet_$name.stl")
-  view "trivet_$name" "$m" 'camera pitch -30\ncamera yaw 10'
+  mesh "trivet_$name" "$REPO/examples/htree_trivet.scad" $values
+  view "trivet_$name" "trivet_$name.mesh" 'camera pitch -30\ncamera yaw 10'
 done < <(sets "$REPO/examples/htree_trivet.json")
 
 # Deformation demos: the rest part tetrahedralized with its handles inserted, the same tet
 # mesh deformed by `scadform deform`, both shown in one viewer session from the same direction.
-# pair NAME REST.stl HANDLES POSE CAMERA_LINES
+# pair NAME SCAD HANDLES POSE CAMERA_LINES [k=v ...]
 pair() {
-  local name=$1 rest=$2 handles=$3 pose=$4 lines=$5
-  "$SCADFORM" tetra "$rest" --handles "$handles" -o "$WORK/${name}_rest.mesh" >/dev/null 2>&1 ||
-    { echo "scadform tetra failed on $rest" >&2; exit 1; }
+  local name=$1 scad=$2 handles=$3 pose=$4 lines=$5
+  shift 5
+  mesh "${name}_rest" "$scad" "$handles" "$@"
   "$SCADFORM" deform "$WORK/${name}_rest.mesh" --handles "$handles" --pose "$pose" \
     -o "$WORK/${name}_posed.mesh" 2>/dev/null || { echo "scadform deform failed on $name" >&2; exit 1; }
   printf 'wait\ncamera fit\n%b\nscreenshot %s\nload %s\nwait\ncamera fit\n%b\nscreenshot %s\nquit\n' \
@@ -94,5 +94,11 @@ pair() {
 }
 D=$REPO/examples/deform
 SIDE='camera pitch -70\ncamera yaw 15'
-pair lattice "$WORK/lattice_parametric1.stl" "$D/lattice_handles.txt" "$D/lattice_pose.txt" "$SIDE"
-pair trivet "$WORK/trivet_small_coaster.stl" "$D/trivet_handles.txt" "$D/trivet_pose.txt" "$SIDE"
+read -r _ lattice1 < <(sets "$REPO/examples/parametric_lattice.json" | grep '^parametric1 ')
+read -r _ coaster < <(sets "$REPO/examples/htree_trivet.json" | grep '^small_coaster ')
+# shellcheck disable=SC2086
+pair lattice "$REPO/examples/parametric_lattice.scad" "$D/lattice_handles.txt" \
+  "$D/lattice_pose.txt" "$SIDE" $lattice1
+# shellcheck disable=SC2086
+pair trivet "$REPO/examples/htree_trivet.scad" "$D/trivet_handles.txt" "$D/trivet_pose.txt" \
+  "$SIDE" $coaster

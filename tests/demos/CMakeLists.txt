@@ -5,7 +5,8 @@ set(demos ${CMAKE_SOURCE_DIR}/examples/deform)
 set(run bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh $<TARGET_FILE:scadform>)
 
 add_test(NAME demos/lattice
-  COMMAND ${run} ${demos}/lattice_deform.scad ${demos}/lattice_handles.txt ${demos}/lattice_pose.txt 5 0.1)
+  COMMAND ${run} ${CMAKE_SOURCE_DIR}/examples/parametric_lattice.scad ${demos}/lattice_handles.txt
+          ${demos}/lattice_pose.txt 5 0.1)
 add_test(NAME demos/trivet
   COMMAND ${run} ${CMAKE_SOURCE_DIR}/examples/htree_trivet.scad ${demos}/trivet_handles.txt
           ${demos}/trivet_pose.txt 5 0.1 -- -D size=90 -D depth=3 -D rib=3.5 -D height=5)
@@ -21,9 +22,3 @@ set_tests_properties(demos/lattice demos/trivet demos/frame demos/homework_frame
 set_tests_properties(demos/homework_frame PROPERTIES
   ENVIRONMENT "SCADFORM=$<TARGET_FILE:scadform>;SHARED_DIR=${SCADFORM_SHARED_DIR}")
 
-# The lattice variant the demo deforms is an example too: it renders without warnings in
-# scadform and in openscad, with matching geometry (tests/examples' comparison).
-add_test(NAME demos/lattice_deform_vs_openscad
-  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/examples/example_test.sh $<TARGET_FILE:scadform>
-          $<TARGET_FILE:stl_compare> ${demos}/lattice_deform.scad)
-set_tests_properties(demos/lattice_deform_vs_openscad PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

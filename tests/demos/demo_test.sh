@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs one deformation demo of examples/deform and checks it against the rest shape.
 #   demo_test.sh SCADFORM IN HANDLES POSE RADIUS TOL [-- RENDER_ARGS...]
-# IN is a .scad (rendered to STL by scadform first, with RENDER_ARGS such as -D size=90) or a
-# mesh. Runs `scadform deform` with POSE and with the identity pose (same mesh, same vertex
+# IN is a mesh or a .scad: without RENDER_ARGS a .scad is tetrahedralized directly
+# (`scadform tetra IN --handles`, which keeps the rendered surface in memory); with RENDER_ARGS
+# (such as -D size=90) it is rendered to STL first. Runs `scadform deform` with POSE and with the identity pose (same mesh, same vertex
 # order) and compares them with check_deform.awk: surface vertices within RADIUS of each
 # handle follow that handle's transform (within TOL times the largest handle displacement)
 # and the part visibly bends. Also checks that the comparison fails on an undeformed part and
@@ -19,9 +20,12 @@ trap 'rm -rf "$WORK"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 model=$IN
-if [[ $IN == *.scad ]]; then
+if [[ $IN == *.scad && $# -gt 0 ]]; then
   model=$WORK/model.stl
   "$SCADFORM" "$IN" "$@" -o "$model" -q || fail "scadform could not render $IN"
+elif [[ $IN == *.scad ]]; then
+  model=$WORK/model.mesh
+  "$SCADFORM" tetra "$IN" --handles "$HANDLES" -o "$model" || fail "scadform tetra failed on $IN"
 fi
 # The identity pose: one zero translation per pose line.
 grep -v '^[[:space:]]*\(#.*\)\?$' "$POSE" | sed 's/.*/0 0 0/' >"$WORK/identity.txt"
