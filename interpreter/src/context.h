@@ -55,6 +55,8 @@ class Context : public std::enable_shared_from_this<Context> {
   const ast::ModuleInstantiation* instantiation = nullptr;
   std::shared_ptr<const Context> callerContext;
   bool hasDollar = false;
+  /// The context of a `use`d file (re-created, assignments evaluated, for each call into it).
+  bool library = false;
 
   const Value* find(Sym s) const {
     for (const Binding& b : vars)

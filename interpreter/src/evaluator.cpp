@@ -220,11 +220,13 @@ ContextPtr Evaluator::makeRootContext() {
 
 ContextPtr Evaluator::makeFileContext(const ast::Scope& scope, const ConstContextPtr& parent,
                                       const std::vector<ScopeTable::Hoisted>* assignments,
-                                      std::vector<ConstContextPtr> used) {
+                                      std::vector<ConstContextPtr> used, bool library) {
   auto c = std::make_shared<Context>(parent);
   const ScopeTable& t = table(scope);
   c->defs = &t;
   c->used = std::move(used);
+  c->library = library;
+  if (library) return c;  // evaluated afresh for each call into it
   const auto& list = assignments ? *assignments : t.assignments;
   for (const auto& h : list)
     if (h.dollar) c->hasDollar = true;
@@ -234,6 +236,19 @@ ContextPtr Evaluator::makeFileContext(const ast::Scope& scope, const ConstContex
     Value v = h.assignment->expr ? eval(*h.assignment->expr, c) : Value();
     c->set(h.sym, std::move(v), h.dollar);
   }
+  return c;
+}
+
+ConstContextPtr Evaluator::freshLibraryContext(const Context& lib) {
+  // openscad evaluates a used file's top-level assignments again for every call into it,
+  // with that file's context on the dynamic stack (the caller pops it, see DynamicMark).
+  auto c = std::make_shared<Context>(lib.parent);
+  c->defs = lib.defs;
+  c->used = lib.used;
+  c->library = true;
+  c->hasDollar = lib.defs->hasDollarAssignment;
+  if (c->hasDollar) dynamic_.push_back(c.get());
+  evalHoisted(*lib.defs, *c);
   return c;
 }
 
@@ -270,7 +285,7 @@ const ast::FunctionDefinition* Evaluator::findFunction(Sym s, const Context& c,
       const Context& lib = **u;
       auto it = lib.defs ? lib.defs->functions.find(s) : decltype(lib.defs->functions.end()){};
       if (lib.defs && it != lib.defs->functions.end()) {
-        where = lib.shared_from_this();
+        where = freshLibraryContext(lib);
         return it->second;
       }
     }
@@ -293,7 +308,7 @@ const ast::ModuleDefinition* Evaluator::findModule(Sym s, const Context& c,
       if (!lib.defs) continue;
       auto it = lib.defs->modules.find(s);
       if (it != lib.defs->modules.end()) {
-        where = lib.shared_from_this();
+        where = freshLibraryContext(lib);
         return it->second;
       }
     }
@@ -309,14 +324,31 @@ const Context* Evaluator::findModuleContext(const Context& c) {
 
 // ---------------------------------------------------------------- diagnostics
 
+void Evaluator::setErrorFileName(const std::string& displayName, std::string errorName) {
+  errorNames_[displayName] = std::move(errorName);
+}
+
+void Evaluator::messageAt(Severity s, const std::string& text, const ast::Location& loc) {
+  // openscad names a used library's file relative to the library's own folder in ERROR and
+  // TRACE lines (warnings name it relative to the main file).
+  if (!errorNames_.empty() && loc.file) {
+    auto it = errorNames_.find(log_.displayName(*loc.file));
+    if (it != errorNames_.end()) {
+      log_.message(s, text + " in file " + it->second + ", line " + std::to_string(loc.firstLine));
+      return;
+    }
+  }
+  log_.message(s, text, &loc);
+}
+
 void Evaluator::fail(const std::string& text, const ast::Location& loc) {
-  log_.message(Severity::Error, text, &loc);
+  messageAt(Severity::Error, text, loc);
   throw EvalError{};
 }
 
 void Evaluator::trace(EvalError& e, const std::string& calleeName, const ast::Location& loc) {
   if (e.traceDepth > 0) {
-    log_.message(Severity::Trace, "called by '" + calleeName + "'", &loc);
+    messageAt(Severity::Trace, "called by '" + calleeName + "'", loc);
     e.traceDepth--;
   }
 }
@@ -650,7 +682,6 @@ void Evaluator::lcFor(const ast::Expr& e, size_t i, const ContextPtr& ctx, Value
   Value seq = a.expr ? eval(*a.expr, ctx) : Value();
   Sym s = sym(a.name);
   bool dollar = isDollar(s);
-  // One frame per loop, rebound in place unless a closure kept the previous iteration's.
   if (i + 1 == e.args.size() && e.operands[0]->kind != ast::ExprKind::LcIf &&
       out.capacity() - out.size() < 64) {
     uint64_t n = seq.isRange() ? seq.range().numValues() : seq.isVector() ? seq.vec().size() : 0;
@@ -658,11 +689,9 @@ void Evaluator::lcFor(const ast::Expr& e, size_t i, const ContextPtr& ctx, Value
   }
   ContextPtr lc = std::make_shared<Context>(ctx);
   lc->add(s, Value(), dollar);
+  // openscad rebinds the one loop context in place, so function literals made in the loop all
+  // see the last value; so do we.
   iterate(seq, e.loc, [&](const Value& v) {
-    if (lc.use_count() != 1) {
-      lc = std::make_shared<Context>(ctx);
-      lc->add(s, Value(), dollar);
-    }
     lc->vars[0].value = v;
     DynamicScope ds(*this, lc.get());
     lcFor(e, i + 1, lc, out);
@@ -771,6 +800,7 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
       }
     }
     ConstContextPtr where;
+    DynamicMark mark{dynamic_, dynamic_.size()};
     if (maybeFunction(s))
       if (const ast::FunctionDefinition* def = findFunction(s, *c, where))
         return callFunction(def->name, def->params, def->body.get(), where, e, c, def->loc);
@@ -782,8 +812,13 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
       return Value(lookupVariable(sym(id.text), *c, id.loc, true).isUndef());
     }
     if (BuiltinFunction fn = builtin(s)) {
-      Arguments args = evalArguments(e.args, c);
-      return fn(args, log_, e.loc);
+      try {
+        Arguments args = evalArguments(e.args, c);
+        return fn(args, log_, e.loc);
+      } catch (EvalError& err) {
+        trace(err, callee.text, e.loc);
+        throw;
+      }
     }
     log_.warning("Ignoring unknown function '" + callee.text + "'", e.loc);
     return Value();
@@ -989,6 +1024,7 @@ void Evaluator::instantiate(const ast::ModuleInstantiation& inst, const ContextP
   try {
     Sym s = sym(n);
     ConstContextPtr where;
+    DynamicMark mark{dynamic_, dynamic_.size()};
     if (const ast::ModuleDefinition* def = findModule(s, *c, where)) {
       instantiateUserModule(*def, where, inst, c, out);
       return;
@@ -1129,7 +1165,30 @@ void Evaluator::instantiateChildrenStatement(const ast::ModuleInstantiation& ins
     cc->hasDollar = t.hasDollarAssignment;
     evalHoisted(t, *cc);
   }
-  DynamicScope ds(*this, cc.get() == callerCtx.get() ? nullptr : cc.get());
+  // The children's own `$` assignments sit below the module's context on the dynamic stack
+  // (openscad creates that context with the instantiation), so the module's values win.
+  struct BelowModule {
+    std::vector<const Context*>& stack;
+    const Context* inserted = nullptr;
+    ~BelowModule() {
+      if (!inserted) return;
+      for (size_t i = stack.size(); i-- > 0;)
+        if (stack[i] == inserted) {
+          stack.erase(stack.begin() + long(i));
+          break;
+        }
+    }
+  } below{dynamic_};
+  if (cc.get() != callerCtx.get() && cc->hasDollar) {
+    size_t pos = dynamic_.size();
+    for (size_t i = dynamic_.size(); i-- > 0;)
+      if (dynamic_[i] == mc) {
+        pos = i;
+        break;
+      }
+    dynamic_.insert(dynamic_.begin() + long(pos), cc.get());
+    below.inserted = cc.get();
+  }
   auto one = [&](double index, std::vector<NodePtr>& into) {
     if (index < 0) {
       log_.warning("Negative children index (" + formatNumber(index) + ") not allowed");

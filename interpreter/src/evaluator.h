@@ -134,7 +134,7 @@ class Evaluator {
   /// evaluated (assignments given explicitly, e.g. with -D merged in).
   ContextPtr makeFileContext(const ast::Scope& scope, const ConstContextPtr& parent,
                              const std::vector<ScopeTable::Hoisted>* assignmentsOverride,
-                             std::vector<ConstContextPtr> used);
+                             std::vector<ConstContextPtr> used, bool library = false);
   /// Looks up a variable: `$` names through the dynamic stack, others lexically.
   /// Warns "Ignoring unknown variable" when absent (unless silent) and returns undef.
   Value lookupVariable(Sym s, const Context& c, const ast::Location& loc, bool silent = false);
@@ -179,6 +179,8 @@ class Evaluator {
 
   /// Emits an ERROR (with location) and throws EvalError.
   [[noreturn]] void fail(const std::string& text, const ast::Location& loc);
+  /// ERROR/TRACE lines name the file printed as `displayName` as `errorName` instead.
+  void setErrorFileName(const std::string& displayName, std::string errorName);
   /// Prints a TRACE line for an EvalError passing through a call site.
   void trace(EvalError& e, const std::string& calleeName, const ast::Location& loc);
 
@@ -202,6 +204,7 @@ class Evaluator {
   const ast::FunctionDefinition* findFunction(Sym s, const Context& c, ConstContextPtr& where);
   const ast::ModuleDefinition* findModule(Sym s, const Context& c, ConstContextPtr& where);
   const Context* findModuleContext(const Context& c);
+  ConstContextPtr freshLibraryContext(const Context& lib);
 
   Value evalCall(const ast::Expr& e, const ContextPtr& c);
   Value callFunction(const std::string& fname, const ast::AssignmentList& params,
@@ -254,6 +257,8 @@ class Evaluator {
   long stackUnits_ = 0;
   int exprDepth_ = 0;
   int childDeprecationShown_ = 0;
+  std::unordered_map<std::string, std::string> errorNames_;
+  void messageAt(Severity s, const std::string& text, const ast::Location& loc);
 
  public:
   // Frequently used symbols.

@@ -145,6 +145,11 @@ std::string absoluteDir(const std::string& path) {
   return p.parent_path().lexically_normal().string();
 }
 
+std::string absolutePath(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::absolute(std::filesystem::path(path), ec).lexically_normal().string();
+}
+
 struct Job {
   const RunOptions* options;
   Log* log;
@@ -182,7 +187,7 @@ void evaluateProgram(Job& job) {
     for (const std::string& path : f.uses) {
       if (libraries.count(path)) continue;
       libraries[path] = nullptr;
-      ast::ParseResult lib = ast::parseFile(path, libraryPath);
+      ast::ParseResult lib = ast::parseLibraryFile(path, absoluteDir(options.file), libraryPath);
       for (const auto& m : lib.messages) log.message(Severity::Plain, m.text);
       if (!lib.file) continue;
       reportReassignments(*lib.file, log, options.file, 0);
@@ -195,8 +200,12 @@ void evaluateProgram(Job& job) {
 
   Evaluator ev(log, options.file);
   ev.scanNames(*parsed.file);
-  for (const auto& lib : libraries)
-    if (lib.second) ev.scanNames(*lib.second);
+  for (const auto& lib : libraries) {
+    if (!lib.second) continue;
+    ev.scanNames(*lib.second);
+    ev.setErrorFileName(log.displayName(absolutePath(lib.first)),
+                        std::filesystem::path(lib.first).filename().string());
+  }
   ContextPtr root = ev.makeRootContext();
   auto top = std::make_shared<Node>();
   top->name = "group";
@@ -213,7 +222,7 @@ void evaluateProgram(Job& job) {
       std::vector<ConstContextPtr> used;
       for (const auto& u : lib->uses)
         if (ContextPtr c = libContext(u)) used.push_back(c);
-      ContextPtr c = ev.makeFileContext(lib->scope, root, nullptr, std::move(used));
+      ContextPtr c = ev.makeFileContext(lib->scope, root, nullptr, std::move(used), true);
       libContexts[path] = c;
       return c;
     };
