@@ -54,8 +54,19 @@ std::string mainFileDirectory() {
   return ".";
 }
 
+int exportGeometryTo(const scad::Node& root, const std::string& outPath, const std::string& format,
+                     bool summary);
+
+// A failed render removes an existing output file, so no stale result survives it.
 int exportGeometry(const scad::Node& root, const std::string& outPath, const std::string& format,
                    bool summary) {
+  int rc = exportGeometryTo(root, outPath, format, summary);
+  if (rc != 0 && outPath != "-") std::remove(outPath.c_str());
+  return rc;
+}
+
+int exportGeometryTo(const scad::Node& root, const std::string& outPath, const std::string& format,
+                     bool summary) {
   Clock::time_point t0 = Clock::now();
   csg::MeshFormat fmt;
   if (!csg::meshFormatFromName(format, &fmt)) {

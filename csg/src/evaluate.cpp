@@ -195,17 +195,14 @@ Geometry unionAll(Evaluator& ev, const std::vector<Geometry>& input) {
     }
     return Geometry::of(std::move(cat));
   }
-  // Disjoint exact solids: join them exactly (cheap, no overlapping facets to intersect).
-  SolidPtr acc;
+  // Disjoint groups, some exact: concatenating their boundaries (rounded to doubles, as the
+  // export would) avoids a chain of Nef unions whose cost grows with the accumulated solid.
+  PolyMesh cat;
   for (const auto& g : merged) {
-    SolidPtr s = solidOf(ev, g);
-    if (!s) {
-      ev.failed = true;
-      return Geometry::empty();
-    }
-    acc = acc ? ev.backend->apply(BoolOp::Union, acc, s) : s;
+    PolyMesh part = meshOf(ev, g);
+    cat.faces.insert(cat.faces.end(), part.faces.begin(), part.faces.end());
   }
-  return fromSolid(ev, acc);
+  return Geometry::of(std::move(cat));
 }
 
 namespace {
@@ -273,6 +270,8 @@ Geometry transform3D(Evaluator& ev, const Geometry& g, const Mat4& m) {
       // A degenerate matrix flattens the solid; openscad exports no facets for it.
       return Geometry::of(PolyMesh{});
     }
+    // Exact, as openscad: rounding the boundary to doubles here and rebuilding the solid
+    // later was tried and breaks closedness (slivers) in nested rotated unions.
     return fromSolid(ev, ev.backend->transform(g.solid, m));
   }
   PolyMesh out;
@@ -359,11 +358,6 @@ Geometry resize3D(Evaluator& ev, const scad::Node& node, const Geometry& g) {
   Mat4 m = identity4();
   for (int i = 0; i < 3; ++i) m[i][i] = scale[i];
   return transform3D(ev, g, m);
-}
-
-std::string dirOf(const std::string& path) {
-  size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
 }
 
 Geometry import3D(Evaluator& ev, const scad::Node& node) {

@@ -15,6 +15,9 @@ if(TARGET scadform)
               $<TARGET_FILE:stl_compare> ${model} ${CMAKE_CURRENT_BINARY_DIR}/out)
     set_tests_properties(geometry.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
+  add_test(NAME geometry.cli_formats
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats.sh $<TARGET_FILE:scadform>
+            ${CMAKE_CURRENT_BINARY_DIR}/cli)
   file(GLOB malformed_models CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/malformed/*.scad)
   foreach(model ${malformed_models})
     get_filename_component(name ${model} NAME_WE)
