@@ -173,13 +173,14 @@ int voxelizeCommand(int argc, char** argv) {
     std::cerr << "scadform: " << error << "\n";
     return unreadable ? 2 : 1;
   }
-  deform::TriSurface C = deform::cleanSurface(S);
+  deform::TriSurface C;
   deform::VoxelGrid G;
-  if (!deform::checkClosedManifold(C, error) || !deform::checkNoSelfIntersection(C, error) ||
-      !deform::voxelizeSurface(C, dx, G, error)) {
+  std::vector<std::string> notes;
+  if (!deform::prepareSurface(S, 0, C, notes, error) || !deform::voxelizeSurface(C, dx, G, error)) {
     std::cerr << "scadform: " << in << ": " << error << "\n";
     return 1;
   }
+  for (const std::string& n : notes) std::cerr << "scadform: " << n << "\n";
   if (!deform::writeVoxelGrid(out, G, error)) {
     std::cerr << "scadform: " << error << "\n";
     return 1;

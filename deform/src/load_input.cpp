@@ -78,8 +78,8 @@ bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error)
       return false;
     out.unreadable = false;
     if (in.voxelDx > 0) {
-      TriSurface C = cleanSurface(S);
-      if (!checkClosedManifold(C, error) || !checkNoSelfIntersection(C, error)) {
+      TriSurface C;
+      if (!prepareSurface(S, 0, C, out.notes, error)) {
         error = name + ": " + error;
         return false;
       }

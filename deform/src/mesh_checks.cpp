@@ -2,6 +2,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -173,6 +174,92 @@ bool checkClosedManifold(const TriSurface& S, std::string& error) {
       return false;
     }
   }
+  return true;
+}
+
+}  // namespace deform
+
+namespace deform {
+
+TriSurface mergeCloseVertices(const TriSurface& S, double tolerance, int& merged) {
+  // Sweep along x: candidates for a pair are within `tolerance` in x. Union to the lowest index
+  // so the first occurrence keeps its row.
+  const int n = int(S.V.rows());
+  std::vector<int> order(n), parent(n);
+  for (int i = 0; i < n; ++i) order[i] = parent[i] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return S.V(a, 0) < S.V(b, 0); });
+  auto find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n && S.V(order[b], 0) - S.V(order[a], 0) <= tolerance; ++b)
+      if ((S.V.row(order[a]) - S.V.row(order[b])).norm() <= tolerance) {
+        int ra = find(order[a]), rb = find(order[b]);
+        if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+      }
+  merged = 0;
+  TriSurface T = S;
+  for (int i = 0; i < n; ++i) {
+    int r = find(i);
+    if (r != i) {
+      ++merged;
+      T.V.row(i) = S.V.row(r);  // identical coordinates: cleanSurface merges them
+    }
+  }
+  return merged ? cleanSurface(T) : S;
+}
+
+bool prepareSurface(const TriSurface& in, int maxFaces, TriSurface& out,
+                    std::vector<std::string>& notes, std::string& error) {
+  TriSurface S = cleanSurface(in);
+  if (S.F.rows() == 0) {
+    error = "surface has no (non-degenerate) triangles";
+    return false;
+  }
+  // TetGen merges points closer than about 1e-8 of the bounding box (and would then renumber
+  // the input): merge them first.
+  const double diag = (S.V.colwise().maxCoeff() - S.V.colwise().minCoeff()).norm();
+  int merged = 0;
+  S = mergeCloseVertices(S, 1e-8 * diag, merged);
+  if (merged > 0)
+    notes.push_back("merged " + std::to_string(merged) + " nearly coincident vertices");
+  if (S.F.rows() == 0) {
+    error = "surface has no (non-degenerate) triangles";
+    return false;
+  }
+  if (!checkClosedManifold(S, error)) return false;
+  TriSurface R;
+  int removed = 0;
+  if (!repairDegenerateFaces(S, R, removed, error)) return false;
+  if (removed > 0) {
+    notes.push_back("repaired " + std::to_string(removed) + " degenerate (zero-area) triangle(s)");
+    S = cleanSurface(R);
+    if (!checkClosedManifold(S, error)) {
+      error = "after removing degenerate triangles: " + error;
+      return false;
+    }
+  }
+  if (maxFaces > 0 && S.F.rows() > maxFaces) {
+    TriSurface simple;
+    if (!simplifySurface(S, maxFaces, simple, error)) return false;
+    notes.push_back("simplified the surface from " + std::to_string(S.F.rows()) + " to " +
+                    std::to_string(simple.F.rows()) + " triangles (--max-faces " +
+                    std::to_string(maxFaces) + ")");
+    S = cleanSurface(simple);
+    if (!checkClosedManifold(S, error)) {
+      error = "after simplification: " + error;
+      return false;
+    }
+  }
+  if (!checkNoSelfIntersection(S, error)) return false;
+  const double vol = enclosedVolume(S);
+  if (!(std::abs(vol) > 0)) {
+    error = "surface encloses no volume";
+    return false;
+  }
+  if (vol < 0) S.F.col(1).swap(S.F.col(2));  // outward
+  out = S;
   return true;
 }
 

@@ -2,7 +2,9 @@
 // compile): the self-intersection test, edge-collapse simplification and the exact
 // inside/outside test used by voxelization. No CGAL type leaves this file.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
@@ -82,6 +84,30 @@ bool checkNoSelfIntersection(const TriSurface& S, std::string& error) {
     return true;
   } catch (const std::exception& e) {
     error = std::string("self-intersection test failed: ") + e.what();
+    return false;
+  }
+}
+
+bool repairDegenerateFaces(const TriSurface& S, TriSurface& out, int& removed, std::string& error) {
+  removed = 0;
+  try {
+    Mesh m;
+    if (!toMesh(S, m, error)) return false;
+    for (Mesh::Face_index f : m.faces()) removed += PMP::is_degenerate_triangle_face(f, m);
+    if (removed == 0) {
+      out = S;
+      return true;
+    }
+    if (!PMP::remove_degenerate_faces(m)) {
+      error = "surface has " + std::to_string(removed) +
+              " degenerate (zero-area) triangles that could not be removed";
+      return false;
+    }
+    // No collect_garbage: iterating the live elements keeps the surviving vertices in order.
+    out = fromMesh(m);
+    return true;
+  } catch (const std::exception& e) {
+    error = std::string("degenerate-triangle repair failed: ") + e.what();
     return false;
   }
 }

@@ -322,33 +322,21 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
                            const TetgenOptions& opt, TetMesh& M, HandleVertices& hv,
                            int& surfaceVertexCount, std::vector<std::string>& notes,
                            std::string& error) {
-  TriSurface S = cleanSurface(input);
-  if (S.F.rows() == 0) {
-    error = "surface has no (non-degenerate) triangles";
-    return false;
-  }
-  if (!checkClosedManifold(S, error)) return false;
-  const TriSurface original = S;  // handles are judged inside/outside against this one
+  // `original`: cleaned, repaired, checked, outward; handles are judged inside or outside
+  // against it. S: what TetGen gets (simplified when too large).
+  TriSurface original;
+  if (!prepareSurface(input, 0, original, notes, error)) return false;
+  TriSurface S = original;
   bool simplified = false;
   if (opt.maxFaces > 0 && S.F.rows() > opt.maxFaces) {
-    simplified = true;
-    TriSurface simple;
-    if (!simplifySurface(S, opt.maxFaces, simple, error)) return false;
-    notes.push_back("simplified the surface from " + std::to_string(S.F.rows()) + " to " +
-                    std::to_string(simple.F.rows()) + " triangles (--max-faces " +
-                    std::to_string(opt.maxFaces) + ")");
-    S = cleanSurface(simple);
-    if (!checkClosedManifold(S, error)) {
+    std::vector<std::string> more;
+    if (!prepareSurface(original, opt.maxFaces, S, more, error)) {
       error = "after simplification: " + error;
       return false;
     }
+    notes.insert(notes.end(), more.begin(), more.end());
+    simplified = true;
   }
-  double vol = enclosedVolume(S);
-  if (!(std::abs(vol) > 0)) {
-    error = "surface encloses no volume";
-    return false;
-  }
-  if (vol < 0) S.F.col(1).swap(S.F.col(2));  // outward orientation
 
   const int n = int(S.V.rows());
   const double diag = (S.V.colwise().maxCoeff() - S.V.colwise().minCoeff()).norm();
@@ -454,7 +442,10 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
     notes.push_back(std::to_string(nSurf - n) +
                     " handle point(s) on the surface inserted into its triangles");
   }
-  if (!checkNoSelfIntersection(S, error)) return false;
+  if (nSurf > n && !checkNoSelfIntersection(S, error)) {
+    error = "after inserting handle points into the surface: " + error;
+    return false;
+  }
   hv.vertex.resize(H.P.rows());
   hv.distance = Eigen::VectorXd::Zero(H.P.rows());
   for (int i = 0; i < H.P.rows(); ++i) hv.vertex(i) = candVertex[i];

@@ -111,3 +111,29 @@ TEST(SurfaceChecks, ClassifiesPoints) {
   std::vector<int> side = classifyPoints(box, P);
   EXPECT_EQ(side, (std::vector<int>{1, 0, -1}));
 }
+
+TEST(SurfaceChecks, MergesNearlyCoincidentVertices) {
+  TriSurface box = makeBox({0, 0, 0}, {1, 1, 1});
+  // Split vertex 7 into a twin 1e-12 away used by half of its triangles.
+  TriSurface S = box;
+  S.V.conservativeResize(9, 3);
+  S.V.row(8) = box.V.row(7) + Eigen::RowVector3d(1e-12, 0, 0);
+  for (int f = 0; f < 6; ++f)
+    for (int c = 0; c < 3; ++c)
+      if (S.F(f, c) == 7) S.F(f, c) = 8;
+  std::string err;
+  EXPECT_FALSE(checkClosedManifold(cleanSurface(S), err));
+  int merged = 0;
+  TriSurface M = mergeCloseVertices(S, 1e-9, merged);
+  EXPECT_EQ(merged, 1);
+  EXPECT_EQ(M.V.rows(), 8);
+  EXPECT_EQ(M.V.row(7), box.V.row(7));  // the first occurrence keeps its row and position
+  EXPECT_TRUE(checkClosedManifold(M, err)) << err;
+  TriSurface P;
+  std::vector<std::string> notes;
+  ASSERT_TRUE(prepareSurface(S, 0, P, notes, err)) << err;
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("merged 1"), std::string::npos);
+  EXPECT_EQ(mergeCloseVertices(box, 1e-9, merged).V.rows(), 8);
+  EXPECT_EQ(merged, 0);
+}

@@ -165,3 +165,29 @@ TEST(Tetgen, CrashesAndErrorsBecomeMessages) {
   EXPECT_TRUE(tetrahedralizeSurface(box, HandleGeometry(), opt, M, hv, n, notes, err)) << err;
   EXPECT_NEAR(tetVolumes(M).sum(), 1.0, 1e-12);
 }
+
+TEST(Tetgen, RepairsOpenscadDegenerateTriangles) {
+  // openscad's own export: exactly collinear triangles that CGAL counts as self-intersecting.
+  HW3_FILE(stl, "CSG/parametric5.stl");
+  TriSurface S;
+  std::string err;
+  ASSERT_TRUE(readSurface(stl, S, err)) << err;
+  TriSurface C = cleanSurface(S);
+  EXPECT_FALSE(checkNoSelfIntersection(C, err));
+  TriSurface R;
+  int repaired = 0;
+  ASSERT_TRUE(repairDegenerateFaces(C, R, repaired, err)) << err;
+  EXPECT_GT(repaired, 0);
+  EXPECT_TRUE(checkClosedManifold(cleanSurface(R), err)) << err;
+  EXPECT_TRUE(checkNoSelfIntersection(cleanSurface(R), err)) << err;
+  EXPECT_NEAR(enclosedVolume(R), enclosedVolume(C), 1e-9 * std::abs(enclosedVolume(C)));
+  TetMesh M;
+  HandleVertices hv;
+  int n;
+  std::vector<std::string> notes;
+  ASSERT_TRUE(tetrahedralizeSurface(S, HandleGeometry(), TetgenOptions(), M, hv, n, notes, err))
+      << err;
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes[0].find("degenerate"), std::string::npos);
+  EXPECT_NEAR(tetVolumes(M).sum(), std::abs(enclosedVolume(C)), 1e-9 * std::abs(enclosedVolume(C)));
+}

@@ -80,8 +80,21 @@ double enclosedVolume(const TriSurface& S);
 /// Merge vertices with identical coordinates, drop unreferenced ones and degenerate faces
 /// (two equal corners). `oldToNew` (optional) maps input vertex rows to output rows (-1: dropped).
 TriSurface cleanSurface(const TriSurface& S, std::vector<int>* oldToNew = nullptr);
+/// Merges vertices closer than `tolerance` (each onto the lowest-numbered one), then cleans as
+/// cleanSurface. `merged` counts the vertices that went away.
+TriSurface mergeCloseVertices(const TriSurface& S, double tolerance, int& merged);
 /// Checks that S is a closed, edge- and vertex-manifold, consistently oriented triangle surface.
 bool checkClosedManifold(const TriSurface& S, std::string& error);
+/// Removes zero-area triangles (collinear corners, as openscad's output has) with CGAL's
+/// repair (edge collapses and flips); S must be closed and manifold. `removed` counts the
+/// degenerate triangles found (0: out = S). Surviving vertices keep their order.
+bool repairDegenerateFaces(const TriSurface& S, TriSurface& out, int& removed, std::string& error);
+/// Cleaning and every check before meshing a surface: cleanSurface, mergeCloseVertices (1e-8
+/// of the bounding-box diagonal), checkClosedManifold,
+/// repairDegenerateFaces, simplifySurface (when maxFaces > 0 and the surface is larger),
+/// checkNoSelfIntersection, outward orientation. Adds what it changed to `notes`.
+bool prepareSurface(const TriSurface& S, int maxFaces, TriSurface& out,
+                    std::vector<std::string>& notes, std::string& error);
 /// CGAL's self-intersection test. Returns false and a message naming a pair of faces when the
 /// surface intersects itself.
 bool checkNoSelfIntersection(const TriSurface& S, std::string& error);
@@ -162,6 +175,8 @@ struct LoadedInput {
 
 /// The one input loader of the deform subcommands (tetra, weights, deform, view).
 /// Returns false with a message ("file:line: what" where there is a line) on failure.
+/// `.scad` input needs the interpreter and csg/, which deform/ does not see: CLI commands call
+/// scadform::loadDeformInput (cli/deform_input.h), which renders it and then calls this.
 bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error);
 
 
