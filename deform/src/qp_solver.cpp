@@ -218,14 +218,14 @@ class ActiveSetFactor {
 
 namespace {
 
+// The scale of g = A x + c for a relative residual: ||A||_inf max(||x||_inf, 1) + ||c||_inf bounds
+// the terms that form g and so the rounding error of any computed g (a scale from ||A x|| would
+// ask for more than floating point gives where A x cancels, as it does for smooth weights).
 double gradientScale(const SpMat& A, const Eigen::VectorXd& c, const Eigen::VectorXd& x) {
-  double anorm = 0.0;
-  {
-    Eigen::VectorXd rowsum = Eigen::VectorXd::Zero(A.rows());
-    for (int k = 0; k < A.outerSize(); ++k)
-      for (SpMat::InnerIterator it(A, k); it; ++it) rowsum(it.row()) += std::abs(it.value());
-    anorm = rowsum.size() ? rowsum.maxCoeff() : 0.0;
-  }
+  Eigen::VectorXd rowsum = Eigen::VectorXd::Zero(A.rows());
+  for (int k = 0; k < A.outerSize(); ++k)
+    for (SpMat::InnerIterator it(A, k); it; ++it) rowsum(it.row()) += std::abs(it.value());
+  const double anorm = rowsum.size() ? rowsum.maxCoeff() : 0.0;
   const double xn = x.size() ? x.lpNorm<Eigen::Infinity>() : 0.0;
   const double cn = c.size() ? c.lpNorm<Eigen::Infinity>() : 0.0;
   const double s = anorm * std::max(xn, 1.0) + cn;
@@ -417,14 +417,17 @@ struct BoxQPSolver::Impl {
       g.noalias() = Ap * xp;
       g += cp;
       const double gs = gscale(c, xp);
-      // thresholds: ignore changes the tolerance cannot see, so rounding does not flip sets
-      const double epsg = 0.1 * tol * gs;
+      // thresholds at the rounding level of g and x (not at the tolerance: a multiplier that is
+      // small but of the wrong sign still means a wrong active set, and on an ill-conditioned
+      // Q that can move x far more than the residual shows)
+      (void)tol;
+      const double epsg = 1e-13 * gs;
       // damped additions: only variables violating by at least addFraction of the largest
       // violation join an active set (all of them once the violations are tiny)
       double maxViol = 0.0;
       for (Eigen::Index i = 0; i < n; ++i)
         if (sp[i] == 0) maxViol = std::max({maxViol, lop(i) - xp(i), xp(i) - hip(i)});
-      const double epsx = std::max(0.1 * tol, addFraction * maxViol);
+      const double epsx = std::max(1e-13, addFraction * maxViol);
       toActive.clear();
       toFree.clear();
       bool switched = false;

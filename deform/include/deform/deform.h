@@ -284,6 +284,9 @@ struct BBWOptions {
   double tolerance = 1e-8;  ///< relative KKT tolerance
   int max_iterations = 200;
   int threads = 0;          ///< 0: std::thread::hardware_concurrency()
+  /// Active-set damping of the QP solver (qp_solver.h, BoxQPOptions::addFraction); 0 is plain
+  /// primal-dual active set. Any value gives the same solution, at a different cost.
+  double add_fraction = 0.7;
 };
 
 /// Bounded biharmonic weights: for each handle j, minimize 1/2 w' Q w with w(b) = bc(:, j) and
