@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "interpreter/interpreter.h"
 
@@ -25,6 +26,12 @@ CommandFn findCommand(const char* name);
 /// `scadform FILE.scad -o OUT ...`: the OpenSCAD-compatible render/export mode
 /// (cli/render_command.cpp), used when argv[1] is not a subcommand.
 int renderCommand(int argc, char** argv);
+
+/// The assignments of parameter set `set` of an OpenSCAD customizer file (`-p FILE -P SET`),
+/// as -D "name=value" strings appended to `defines`. False with a message naming the file
+/// (and line) when it cannot be read, is not valid JSON, or has no such set.
+bool parameterSetDefines(const std::string& path, const std::string& set,
+                         std::vector<std::string>& defines, std::string& error);
 
 /// Geometry export (STL/OFF/OBJ, --summary) is provided by cli/export_geometry.cpp once csg/
 /// exists; it registers itself like a subcommand, so the render mode works without it.

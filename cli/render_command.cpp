@@ -21,7 +21,8 @@ namespace scadform {
 namespace {
 
 const char* kUsage =
-    "Usage: scadform FILE.scad -o OUT [-o OUT2 ...] [-D name=value ...] [-q]\n"
+    "Usage: scadform FILE.scad -o OUT [-o OUT2 ...] [-D name=value ...] [-p FILE.json -P SET] "
+    "[-q]\n"
     "                [--export-format echo|csg|asciistl|binstl|stl|off|obj] [--summary]\n"
     "       scadform voxelize|tetra|weights|deform|view ...   (see README.md)\n";
 
@@ -81,6 +82,7 @@ int renderCommand(int argc, char** argv) {
   scad::RunOptions options;
   std::string exportFormat;
   bool quiet = false, summary = false;
+  std::string paramFile, paramSet;  // -p FILE -P SET (customizer parameter sets)
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto value = [&](const char* opt) -> const char* {
@@ -100,6 +102,11 @@ int renderCommand(int argc, char** argv) {
       options.defines.push_back(v);
     } else if (a.rfind("-D", 0) == 0 && a.size() > 2) {
       options.defines.push_back(a.substr(2));
+    } else if (a == "-p" || a == "-P") {
+      const char* v = value(a.c_str());
+      if (!v)
+        return usageError("option '" + a + "' needs " + (a == "-p" ? "a file" : "a set name"));
+      (a == "-p" ? paramFile : paramSet) = v;
     } else if (a == "--export-format") {
       const char* v = value("--export-format");
       if (!v) return usageError("option '--export-format' needs a format");
@@ -123,6 +130,18 @@ int renderCommand(int argc, char** argv) {
     }
   }
   if (options.file.empty()) return usageError("no input file");
+  if (paramFile.empty() != paramSet.empty()) return usageError("-p FILE and -P SET go together");
+  if (!paramFile.empty()) {
+    // The set's values come before the command line's -D, which may override them.
+    std::vector<std::string> defines;
+    std::string error;
+    if (!parameterSetDefines(paramFile, paramSet, defines, error)) {
+      std::cerr << "scadform: " << error << "\n";
+      return 2;
+    }
+    defines.insert(defines.end(), options.defines.begin(), options.defines.end());
+    options.defines = std::move(defines);
+  }
   if (outputs.empty()) return usageError("no output file given (use -o OUT)");
 
   struct Output {
