@@ -9,7 +9,8 @@ add_test(NAME demos/lattice
           ${demos}/lattice_pose.txt 5 0.1)
 add_test(NAME demos/trivet
   COMMAND ${run} ${CMAKE_SOURCE_DIR}/examples/htree_trivet.scad ${demos}/trivet_handles.txt
-          ${demos}/trivet_pose.txt 5 0.1 -- -D size=90 -D depth=3 -D rib=3.5 -D height=5)
+          ${demos}/trivet_pose.txt 5 0.1 -- -p ${CMAKE_SOURCE_DIR}/examples/htree_trivet.json
+          -P small_coaster)
 add_test(NAME demos/frame
   COMMAND ${run} ${SCADFORM_SHARED_DIR}/data/hw3/BBW/frame.stl
           ${SCADFORM_SHARED_DIR}/data/hw3/BBW/frame_handles.txt ${demos}/frame_pose.txt 5 0.2)

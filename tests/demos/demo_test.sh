@@ -3,7 +3,8 @@
 #   demo_test.sh SCADFORM IN HANDLES POSE RADIUS TOL [-- RENDER_ARGS...]
 # IN is a mesh or a .scad: without RENDER_ARGS a .scad is tetrahedralized directly
 # (`scadform tetra IN --handles`, which keeps the rendered surface in memory); with RENDER_ARGS
-# (such as -D size=90) it is rendered to STL first. Runs `scadform deform` with POSE and with the identity pose (same mesh, same vertex
+# (such as -D size=90 or -p SETS.json -P SET) it is rendered to STL first. Runs
+# `scadform deform` with POSE and with the identity pose (same mesh, same vertex
 # order) and compares them with check_deform.awk: surface vertices within RADIUS of each
 # handle follow that handle's transform (within TOL times the largest handle displacement)
 # and the part visibly bends. Also checks that the comparison fails on an undeformed part and
