@@ -195,14 +195,27 @@ Geometry unionAll(Evaluator& ev, const std::vector<Geometry>& input) {
     }
     return Geometry::of(std::move(cat));
   }
-  // Disjoint groups, some exact: concatenating their boundaries (rounded to doubles, as the
-  // export would) avoids a chain of Nef unions whose cost grows with the accumulated solid.
-  PolyMesh cat;
+  // Disjoint groups, some exact: join them exactly but pairwise (a balanced tree), so no
+  // single operand grows with every step. (Concatenating their rounded boundaries would be
+  // cheaper, but a later boolean on that rounded soup can fail to be closed.)
+  std::vector<SolidPtr> level;
   for (const auto& g : merged) {
-    PolyMesh part = meshOf(ev, g);
-    cat.faces.insert(cat.faces.end(), part.faces.begin(), part.faces.end());
+    SolidPtr s = solidOf(ev, g);
+    if (!s) {
+      ev.failed = true;
+      return Geometry::empty();
+    }
+    level.push_back(s);
   }
-  return Geometry::of(std::move(cat));
+  while (level.size() > 1) {
+    std::vector<SolidPtr> up;
+    for (size_t i = 0; i + 1 < level.size(); i += 2) {
+      up.push_back(ev.backend->apply(BoolOp::Union, level[i], level[i + 1]));
+    }
+    if (level.size() % 2) up.push_back(level.back());
+    level.swap(up);
+  }
+  return fromSolid(ev, level[0]);
 }
 
 namespace {
