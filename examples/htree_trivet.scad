@@ -1,6 +1,8 @@
 // H-tree trivet: a flat hot pad whose ribs form an H-tree fractal inside a square frame,
-// standing on round feet. Prints flat without supports (PLA is fine up to ~60 C pots; use
-// PETG or ASA for hot pans). Three parameter sets are in examples/htree_trivet.json.
+// standing on four round corner feet. Print it upside down (the ribs' top face on the bed, feet
+// up): the feet then only overhang the open corner cells by a few mm, which bridges without
+// supports. PLA is fine for pots up to ~60 C; use PETG or ASA for hot pans. Three parameter
+// sets are in examples/htree_trivet.json.
 
 size = 120;       // outer side of the square frame (mm)
 depth = 4;        // recursion depth of the H-tree (each level halves the H)

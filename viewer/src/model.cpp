@@ -84,34 +84,36 @@ bool loadModel(const std::string& path, const std::vector<std::string>& defines,
   const auto start = std::chrono::steady_clock::now();
   Model result;
   result.source = path;
-  if (endsWith(path, ".scad")) {
-    deform::TriSurface surface;
+  deform::InputSpec in;
+  in.path = path;
+  in.handles = geometryOf(handles);
+  deform::TriSurface surface;
+  const bool isScad = endsWith(path, ".scad");
+  if (isScad) {
     if (!loadScad(path, defines, surface, console, error)) return false;
-    deform::HandleVertices hv;
-    int surfaceVertices = 0;
-    std::vector<std::string> notes;
-    deform::TetgenOptions opt;
-    opt.switches = refinedSwitches(surface.V);
-    if (!deform::tetrahedralizeSurface(surface, geometryOf(handles), opt, result.tets, hv,
-                                       surfaceVertices, notes, error)) {
-      error = path + ": " + error;
-      return false;
-    }
-    for (const std::string& n : notes) console.push_back({ConsoleLine::Kind::Info, n});
-  } else {
-    deform::InputSpec in;
-    in.path = path;
-    in.handles = geometryOf(handles);
-    if (endsWith(path, ".stl") || endsWith(path, ".off") || endsWith(path, ".obj")) {
-      deform::TriSurface surface;
-      if (!deform::readSurface(path, surface, error)) return false;
-      in.tetgen.switches = refinedSwitches(surface.V);
-    }
-    deform::LoadedInput loaded;
-    if (!deform::loadTetMeshInput(in, loaded, error)) return false;
-    for (const std::string& n : loaded.notes) console.push_back({ConsoleLine::Kind::Info, n});
-    result.tets = std::move(loaded.mesh);
+    in.surface = &surface;
+  } else if (endsWith(path, ".stl") || endsWith(path, ".off") || endsWith(path, ".obj")) {
+    if (!deform::readSurface(path, surface, error)) return false;
   }
+  // A refined mesh first; TetGen 1.5 can fail on some inputs without its Y switch (and the
+  // simplification of a large surface can fail), so fall back to the pipeline's defaults.
+  std::vector<deform::TetgenOptions> attempts(1);
+  if (surface.V.rows() > 0) {
+    attempts.insert(attempts.begin(), deform::TetgenOptions());
+    attempts.front().switches = refinedSwitches(surface.V);
+  }
+  deform::LoadedInput loaded;
+  for (size_t k = 0; k < attempts.size(); ++k) {
+    in.tetgen = attempts[k];
+    error.clear();
+    if (deform::loadTetMeshInput(in, loaded, error)) break;
+    if (k + 1 == attempts.size()) return false;
+    console.push_back({ConsoleLine::Kind::Warning, "meshing with '" + in.tetgen.switches +
+                                                       "' failed (" + error +
+                                                       "); trying TetGen's defaults"});
+  }
+  for (const std::string& n : loaded.notes) console.push_back({ConsoleLine::Kind::Info, n});
+  result.tets = std::move(loaded.mesh);
   result.F = deform::boundaryFaces(result.tets.T);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ostringstream msg;
