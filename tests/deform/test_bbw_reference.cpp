@@ -165,6 +165,13 @@ TEST(BBWInvariants, SpotTetGenBoundsAndNoBounds) {
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
             << " s, " << rep.iterations << " iterations, KKT " << rep.kkt_residual << "\n";
   expectInvariants(m, W, rep);
+  // the undamped active-set path reaches the same solution (a converged-solution check)
+  BBWOptions plain;
+  plain.add_fraction = 0.0;
+  Eigen::MatrixXd Wp;
+  SolveReport rp;
+  ASSERT_TRUE(bbwWeights(m.mesh.V, m.mesh.T, m.hc, plain, Wp, rp)) << rp.message;
+  EXPECT_LT((Wp - W).cwiseAbs().maxCoeff(), 1e-6);
   // without bounds (the homework's question 3.1) the weights go negative somewhere
   BBWOptions nb;
   nb.bounds = false;
