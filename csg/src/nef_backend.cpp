@@ -5,6 +5,7 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <map>
+#include <set>
 
 #include "nef_types.h"
 #include "tessellate.h"
@@ -41,7 +42,47 @@ class NefBackend : public Backend {
     std::vector<std::vector<std::size_t>> polygons;
     std::map<Vec3, std::size_t> index;
     std::vector<std::array<int, 3>> local;
+    auto idOf = [&](const Vec3& v) {
+      auto it = index.find(v);
+      if (it == index.end()) {
+        it = index.emplace(v, points.size()).first;
+        points.emplace_back(v[0], v[1], v[2]);
+      }
+      return it->second;
+    };
     for (const auto& face : mesh.faces) {
+      // Exactly planar polygons go in whole (as openscad builds its Nef polyhedra): every
+      // extra triangle edge is work for each later boolean. Others are triangulated.
+      if (face.size() > 3) {
+        std::vector<std::size_t> poly;
+        for (const auto& v : face) {
+          std::size_t k = idOf(v);
+          if (poly.empty() || poly.back() != k) poly.push_back(k);
+        }
+        while (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back();
+        bool planar = poly.size() >= 3 &&
+                      std::set<std::size_t>(poly.begin(), poly.end()).size() == poly.size();
+        size_t third = 2;
+        while (planar && third < poly.size() &&
+               CGAL::collinear(points[poly[0]], points[poly[1]], points[poly[third]]))
+          ++third;
+        if (third >= poly.size()) planar = false;
+        for (size_t k = 2; planar && k < poly.size(); ++k) {
+          if (!CGAL::coplanar(points[poly[0]], points[poly[1]], points[poly[third]],
+                              points[poly[k]]))
+            planar = false;
+        }
+        // Collinear consecutive corners would make a degenerate Nef facet boundary.
+        for (size_t k = 0; planar && k < poly.size(); ++k) {
+          if (CGAL::collinear(points[poly[k]], points[poly[(k + 1) % poly.size()]],
+                              points[poly[(k + 2) % poly.size()]]))
+            planar = false;
+        }
+        if (planar) {
+          polygons.push_back(std::move(poly));
+          continue;
+        }
+      }
       local.clear();
       triangulatePolygon(face, &local);
       for (const auto& t : local) {
