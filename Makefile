@@ -6,7 +6,7 @@ PACKAGES := cmake g++ make pkg-config ccache flex bison \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev libtet1.5-dev \
   libpolyclipping-dev libdouble-conversion-dev libsuitesparse-dev \
   libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri libstb-dev \
-  libgtest-dev libbenchmark-dev xvfb xauth openscad
+  libgtest-dev libbenchmark-dev xvfb xauth openscad time
 
 BUILD_DIR ?= build
 JOBS ?= 2
