@@ -332,7 +332,14 @@ std::vector<Geometry> sameDimension(Evaluator& ev, const scad::Node& node,
 }
 
 Geometry resize3D(Evaluator& ev, const scad::Node& node, const Geometry& g) {
-  BBox3 b = bboxOf(ev, g);
+  BBox3 b;
+  if (g.is2D()) {
+    for (const auto& o : g.poly2->outlines) {
+      for (const auto& p : o.points) b.add({p[0], p[1], 0});
+    }
+  } else {
+    b = bboxOf(ev, g);
+  }
   if (b.empty) return g;
   Vec3 newsize{0, 0, 0};
   bool autos[3] = {false, false, false};
@@ -370,7 +377,7 @@ Geometry resize3D(Evaluator& ev, const scad::Node& node, const Geometry& g) {
   }
   Mat4 m = identity4();
   for (int i = 0; i < 3; ++i) m[i][i] = scale[i];
-  return transform3D(ev, g, m);
+  return g.is2D() ? transform2D(g, m) : transform3D(ev, g, m);
 }
 
 Geometry import3D(Evaluator& ev, const scad::Node& node) {
@@ -459,7 +466,7 @@ Geometry evaluateUncached(Evaluator& ev, const scad::Node& node) {
   if (name == "minkowski") return dim == 2 ? minkowski2D(ev, same) : minkowski3D(ev, same);
   if (name == "resize") {
     Geometry g = dim == 2 ? boolean2D(ev, BoolOp::Union, same) : unionAll(ev, same);
-    if (dim == 2 || g.isEmpty()) return g;  // 2D resize: left to the 2D half's union
+    if (g.isEmpty()) return g;
     return resize3D(ev, node, g);
   }
   if (name == "render") {
