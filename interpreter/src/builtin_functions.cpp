@@ -554,8 +554,9 @@ Value fn_rands(const Arguments& a, Log& log, const ast::Location& loc) {
   bool seeded = a.size() == 4;
   if (seeded && !a[3].value.getDouble(seed)) return Value();
   uint64_t n = static_cast<uint64_t>(std::min(std::fabs(count), 1e15));
-  // openscad would try to allocate anything; we stop where memory would run out.
-  const uint64_t maxResults = 100000000;
+  // openscad would try to allocate anything and hang or run out of memory; we stop at a million
+  // results, which still prints (or feeds a loop) in well under a second.
+  const uint64_t maxResults = 1000000;
   if (n > maxResults) {
     log.warning("rands() number of results limited to " + std::to_string(maxResults), loc);
     n = maxResults;
