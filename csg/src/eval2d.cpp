@@ -203,15 +203,9 @@ Geometry evalProjection(Evaluator& ev, const scad::Node& node) {
 Geometry evalSurface(Evaluator& ev, const scad::Node& node) {
   const scad::Param* f = node.param("file");
   if (!f || f->kind != scad::Param::Kind::String) return Geometry::empty();
-  std::string path = f->text;
-  // A relative name is relative to the folder of the file that called surface().
-  const std::string& from = node.loc.fileName();
-  if (!path.empty() && path[0] != '/' && from.find('/') != std::string::npos)
-    path = from.substr(0, from.find_last_of('/') + 1) + path;
-  // openscad names the file by its absolute path in messages.
-  std::error_code ec;
-  const std::filesystem::path abs = std::filesystem::absolute(path, ec);
-  if (!ec) path = abs.lexically_normal().string();
+  // A relative name is relative to the folder of the file that called surface(), as for
+  // import(); openscad names the file by its absolute path in messages.
+  std::string path = resolvePath(ev, node, f->text);
   PolyMesh m;
   std::string error;
   if (!surfaceFromFile(path, isTrue(node, "center"), isTrue(node, "invert"), &m, &error)) {

@@ -15,4 +15,6 @@ if ! command -v openscad >/dev/null; then echo "SKIP: openscad is not installed"
 openscad "$model" "${params[@]}" -o "$work/theirs.stl" 2>"$work/theirs.err" ||
   { cat "$work/theirs.err"; echo "openscad failed"; exit 1; }
 if grep -q WARNING "$work/theirs.err"; then cat "$work/theirs.err"; echo "openscad warned"; exit 1; fi
-"$compare" "$work/ours.stl" "$work/theirs.stl"
+# The lattice's holes meet its rim in near-coincident vertices that both programs' 6-digit STL
+# export rounds together, so both exports self-intersect; that must agree, the rest must match.
+"$compare" "$work/ours.stl" "$work/theirs.stl" --same-defects

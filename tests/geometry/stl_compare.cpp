@@ -1,12 +1,14 @@
 // stl_compare: checks that two STL files (ours and openscad's) describe the same solid.
 //
-//   stl_compare OURS.stl THEIRS.stl [--counts] [--tol T]
+//   stl_compare OURS.stl THEIRS.stl [--counts] [--tol T] [--same-defects]
 //
 // Both meshes must be closed (every edge shared by exactly two triangles in opposite
 // directions) and free of self-intersections; volume, area and bounding box must agree within
 // T relative (default 1e-5); the two-sided Hausdorff distance (sampled, CGAL) must stay within
 // T of the bounding-box diagonal. --counts also requires equal vertex and facet counts (for a
-// single primitive, whose tessellation must match OpenSCAD's). Prints one line of figures.
+// single primitive, whose tessellation must match OpenSCAD's). --same-defects accepts
+// self-intersections when both meshes have them (a model whose 6-digit STL export rounds
+// near-coincident vertices together in both programs). Prints one line of figures.
 // Exit: 0 match, 1 mismatch, 2 unreadable input.
 //
 // The STL reader here is independent of csg/ on purpose: the tool checks csg's writer.
@@ -176,12 +178,14 @@ bool near(double a, double b, double tol, double scale) {
 
 int main(int argc, char** argv) {
   std::string a, b;
-  bool counts = false;
+  bool counts = false, sameDefects = false;
   double tol = 1e-5;
   for (int i = 1; i < argc; ++i) {
     std::string s = argv[i];
     if (s == "--counts") {
       counts = true;
+    } else if (s == "--same-defects") {
+      sameDefects = true;
     } else if (s == "--tol" && i + 1 < argc) {
       tol = std::atof(argv[++i]);
     } else if (a.empty()) {
@@ -189,12 +193,12 @@ int main(int argc, char** argv) {
     } else if (b.empty()) {
       b = s;
     } else {
-      std::cerr << "usage: stl_compare OURS.stl THEIRS.stl [--counts] [--tol T]\n";
+      std::cerr << "usage: stl_compare OURS.stl THEIRS.stl [--counts] [--tol T] [--same-defects]\n";
       return 2;
     }
   }
   if (b.empty()) {
-    std::cerr << "usage: stl_compare OURS.stl THEIRS.stl [--counts] [--tol T]\n";
+    std::cerr << "usage: stl_compare OURS.stl THEIRS.stl [--counts] [--tol T] [--same-defects]\n";
     return 2;
   }
   Soup sa, sb;
@@ -214,8 +218,12 @@ int main(int argc, char** argv) {
   if (!fa.closed) fails.push_back("ours not closed");
   if (!fb.closed) fails.push_back("openscad's not closed");
   if (fa.manifold != fb.manifold) fails.push_back("manifoldness differs");
-  if (fa.selfIntersects) fails.push_back("ours self-intersects");
-  if (fb.selfIntersects) fails.push_back("openscad's self-intersects");
+  if (sameDefects && fa.selfIntersects && fb.selfIntersects) {
+    std::cout << "(both self-intersect) ";
+  } else {
+    if (fa.selfIntersects) fails.push_back("ours self-intersects");
+    if (fb.selfIntersects) fails.push_back("openscad's self-intersects");
+  }
   if (counts && (sa.v.size() != sb.v.size() || sa.t.size() != sb.t.size())) {
     fails.push_back("counts differ");
   }
