@@ -24,3 +24,7 @@ foreach(set small_coaster kitchen_trivet fine_lace)
             ${set})
   set_tests_properties(examples/htree_trivet_${set} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
+add_test(NAME examples/demo
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/example_test.sh $<TARGET_FILE:scadform>
+          $<TARGET_FILE:stl_compare> ${examples}/demo.scad)
+set_tests_properties(examples/demo PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
