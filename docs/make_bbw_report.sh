@@ -26,10 +26,10 @@ last() { tail -n 1 "$1"; }
 rows=""
 for m in frame spot tyra bunny; do
   t0=$(now)
-  "$S" tetra "$DATA/$m.stl" --handles "$DATA/${m}_handles.txt" -o "$W/$m.mesh" 2>"$W/$m.tetra"
+  "$S" tetra "$DATA/$m.stl" --handles "$DATA/${m}_handles.txt" -o "$W/$m.mesh" >"$W/$m.tetra" 2>&1
   t1=$(now)
-  "$S" tetra "$W/$m.mesh" -o "$W/$m.obj" 2>/dev/null
-  counts=$(last "$W/$m.tetra")
+  "$S" tetra "$W/$m.mesh" -o "$W/$m.obj" >/dev/null 2>&1
+  counts=$(grep "vertices," "$W/$m.tetra" | tail -n 1)
   nv=$(echo "$counts" | sed -n 's/.*: \([0-9]*\) vertices, \([0-9]*\) tets, \([0-9]*\) handles.*/\1/p')
   nt=$(echo "$counts" | sed -n 's/.*: \([0-9]*\) vertices, \([0-9]*\) tets, \([0-9]*\) handles.*/\2/p')
   nh=$(echo "$counts" | sed -n 's/.*: \([0-9]*\) vertices, \([0-9]*\) tets, \([0-9]*\) handles.*/\3/p')
@@ -121,6 +121,12 @@ $rows
 (Each weight time is a whole \`scadform weights\` run on the saved tet mesh, including reading
 it. For scale: libigl's \`igl::bbw\` takes 5.8 s on spot, 39 s on bunny and 55 s on tyra on this
 kind of machine.)
+
+**Known limitation.** On tyra and bunny (surfaces simplified to 10,000 faces first) the
+assembled Q = L M⁻¹ L is not numerically positive semidefinite (lumped masses span 4e-6 to 766),
+and two solver paths stop at different weights (max difference 0.07 on tyra, 0.97 on bunny,
+\`bench/bbw/RESULTS.md\`) although both pass the KKT test; their weights are therefore not
+unique to 1e-6. spot agrees to 2.5e-13.
 
 ## Rest and deformed shapes
 
