@@ -26,32 +26,6 @@ void appendDumpNumber(std::string& out, double d) {
   out += buf;
 }
 
-void appendQuoted(std::string& out, const std::string& s) {
-  out += '"';
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        out += c;
-    }
-  }
-  out += '"';
-}
-
 void appendParam(std::string& out, const Param& p, bool compact) {
   switch (p.kind) {
     case Param::Kind::Undef:
@@ -64,7 +38,7 @@ void appendParam(std::string& out, const Param& p, bool compact) {
       appendDumpNumber(out, p.number);
       break;
     case Param::Kind::String:
-      appendQuoted(out, p.text);
+      appendQuotedString(out, p.text);
       break;
     case Param::Kind::List:
       out += '[';

@@ -46,32 +46,6 @@ const char* binarySymbol(ast::Op op) {
   }
 }
 
-void printString(std::string& out, const std::string& s) {
-  out += '"';
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        out += c;
-    }
-  }
-  out += '"';
-}
-
 void printOperand(std::string& out, const std::vector<ast::ExprPtr>& operands, size_t i) {
   if (i < operands.size() && operands[i]) print(out, *operands[i]);
 }
@@ -122,7 +96,7 @@ void print(std::string& out, const ast::Expr& e) {
       appendNumber(out, e.number);
       return;
     case ast::ExprKind::String:
-      printString(out, e.text);
+      appendQuotedString(out, e.text);
       return;
     case ast::ExprKind::Identifier:
       out += e.text;
@@ -276,6 +250,32 @@ std::string printExpr(const ast::Expr& e) {
   std::string out;
   print(out, e);
   return out;
+}
+
+void appendQuotedString(std::string& out, const std::string& s) {
+  out += '"';
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        out += c;
+    }
+  }
+  out += '"';
 }
 
 }  // namespace scad

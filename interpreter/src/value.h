@@ -148,4 +148,8 @@ void appendUtf8(std::string& out, uint32_t cp);
 /// e.g. "function(x, y = 2) ((f(x) % 3) == 1)".
 std::string printExpr(const ast::Expr& e);
 
+/// Appends `s` as a double-quoted literal with \" \\ \n \t \r escaped, as openscad prints
+/// string literals in expressions and in the .csg dump.
+void appendQuotedString(std::string& out, const std::string& s);
+
 }  // namespace scad
