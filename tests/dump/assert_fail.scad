@@ -1,0 +1,3 @@
+cube();
+assert(false, "boom") sphere();
+cylinder();

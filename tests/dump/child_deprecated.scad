@@ -1,0 +1,2 @@
+module m() { child(0); child(1); child(); }
+m() { cube(); sphere(); }

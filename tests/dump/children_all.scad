@@ -1,0 +1,4 @@
+module wrap() { children(); }
+wrap() { cube(); sphere(); }
+wrap() cube();
+wrap();

@@ -1,0 +1,2 @@
+module pick() { children(1); children(0); }
+pick() { cube(); sphere(); cylinder(); }

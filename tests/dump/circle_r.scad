@@ -1,0 +1,2 @@
+circle(2);
+circle(r = 0.5);

@@ -1,0 +1,3 @@
+// nothing here
+/* no geometry */
+x = 1;

@@ -1,0 +1,3 @@
+cube(5);
+cube(size = 2.5);
+cube(0.1);

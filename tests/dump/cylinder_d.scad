@@ -1,0 +1,2 @@
+cylinder(h = 1, d = 4);
+cylinder(d = 3);

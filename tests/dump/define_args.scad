@@ -1,0 +1,3 @@
+// args: -D size=3 -D $fn=10
+cube(size);
+sphere();

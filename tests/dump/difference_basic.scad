@@ -1,0 +1,3 @@
+difference() { cube(2); sphere(1); cylinder(); }
+difference() cube();
+difference();

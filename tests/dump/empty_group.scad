@@ -1,0 +1,4 @@
+group() {}
+union() { group() {} }
+{}
+{ cube(); }

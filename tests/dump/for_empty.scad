@@ -1,0 +1,3 @@
+for (i = []) cube();
+for (i = [1 : 0]) cube();
+cube();

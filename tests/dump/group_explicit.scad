@@ -1,0 +1,3 @@
+group() { cube(); sphere(); }
+group();
+group() group() cube();

@@ -1,0 +1,2 @@
+hull(3) cube();
+hull(convexity = 2) cube();

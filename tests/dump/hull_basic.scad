@@ -1,0 +1,2 @@
+hull() { cube(); translate([3, 0, 0]) sphere(); }
+hull();

@@ -1,0 +1,1 @@
+for (k = [0 : 2]) if (k == 0) cube(); else if (k == 1) sphere(); else cylinder();

@@ -1,0 +1,4 @@
+if (false) cube();
+if (true) {}
+if (undef) cube(); else {}
+cube();

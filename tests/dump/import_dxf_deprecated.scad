@@ -1,0 +1,1 @@
+import_dxf("data/triangle.dxf");

@@ -1,0 +1,2 @@
+use <lib/importer.scad>
+import_tetra();

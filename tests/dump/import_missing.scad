@@ -1,0 +1,3 @@
+import("data/no_such_file.stl");
+import("");
+import();

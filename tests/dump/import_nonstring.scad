@@ -1,0 +1,3 @@
+import(file = 3);
+import(file = true);
+import(file = [1, 2]);

@@ -1,0 +1,1 @@
+import_off("data/tetra.off");

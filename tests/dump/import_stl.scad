@@ -1,0 +1,2 @@
+import("data/tetra.stl");
+import(file = "data/tetra.stl", convexity = 3);

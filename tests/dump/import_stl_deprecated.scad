@@ -1,0 +1,2 @@
+import_stl("data/tetra.stl");
+import_stl("data/tetra.stl", convexity = 2);

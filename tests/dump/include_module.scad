@@ -1,0 +1,2 @@
+include <lib/shapes.scad>
+shape_pair();

@@ -1,0 +1,2 @@
+intersection() { cube(2); sphere(1.5); }
+intersection();

@@ -1,0 +1,4 @@
+module import_tetra() {
+  import("../data/tetra.stl");
+  surface("../data/heights.dat");
+}

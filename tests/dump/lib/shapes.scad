@@ -1,0 +1,1 @@
+module shape_pair() { cube(); sphere(); }

@@ -1,0 +1,1 @@
+linear_extrude(height = 1, convexity = 10) square();

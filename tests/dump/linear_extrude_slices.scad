@@ -1,0 +1,3 @@
+linear_extrude(height = 10, slices = 5) square();
+linear_extrude(height = 10, slices = 0) square();
+linear_extrude(height = 10, slices = 2.5) square();

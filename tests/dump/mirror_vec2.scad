@@ -1,0 +1,1 @@
+mirror([1, 1]) square();

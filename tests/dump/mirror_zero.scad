@@ -1,0 +1,2 @@
+mirror([0, 0, 0]) cube();
+mirror() cube();

@@ -1,0 +1,2 @@
+union() { square(); cube(); }
+linear_extrude(1) union() { square(); circle(); }

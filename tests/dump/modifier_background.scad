@@ -1,0 +1,2 @@
+%cube();
+difference() { cube(); %sphere(); }

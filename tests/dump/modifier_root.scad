@@ -1,0 +1,3 @@
+cube();
+!sphere();
+cylinder();

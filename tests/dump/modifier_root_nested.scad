@@ -1,0 +1,2 @@
+translate([1, 0, 0]) { cube(); !sphere(); }
+cylinder();

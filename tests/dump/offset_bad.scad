@@ -1,0 +1,3 @@
+offset("a") square();
+offset(r = undef) square();
+offset(delta = [1]) square();

@@ -1,0 +1,2 @@
+offset() square();
+offset(chamfer = true) square();

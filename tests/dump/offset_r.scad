@@ -1,0 +1,3 @@
+offset(2) square();
+offset(r = 0.5) circle();
+offset(r = -1) square(3);

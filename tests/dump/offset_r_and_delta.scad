@@ -1,0 +1,2 @@
+offset(r = 1, delta = 2) square();
+offset(1, delta = 2) square();

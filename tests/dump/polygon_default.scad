@@ -1,0 +1,2 @@
+polygon();
+polygon(points = []);

@@ -1,0 +1,2 @@
+polyhedron();
+polyhedron(points = [[0, 0, 0]]);

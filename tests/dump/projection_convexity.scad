@@ -1,0 +1,2 @@
+projection(convexity = 3) cube();
+projection(false, convexity = 2) cube();

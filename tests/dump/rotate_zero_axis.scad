@@ -1,0 +1,3 @@
+rotate(a = 30, v = [0, 0, 0]) cube();
+rotate(a = 30, v = [1, 0]) cube();
+rotate(a = 30, v = "x") cube();

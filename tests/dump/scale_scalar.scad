@@ -1,0 +1,2 @@
+scale(2) cube();
+scale(v = 0.5) sphere();

@@ -1,0 +1,2 @@
+sphere(d = 4);
+sphere(d = 1);

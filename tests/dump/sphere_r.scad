@@ -1,0 +1,3 @@
+sphere(3);
+sphere(r = 2);
+sphere(r = 0.25);

@@ -1,0 +1,1 @@
+surface("data/heights.dat", convexity = 4);

@@ -1,0 +1,2 @@
+surface("data/heights.dat");
+surface(file = "data/heights.dat");

@@ -1,0 +1,2 @@
+surface("data/missing.dat");
+surface();

@@ -1,0 +1,3 @@
+text(42);
+text(size = "big");
+text("ok", halign = 3);

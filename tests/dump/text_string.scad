@@ -1,0 +1,2 @@
+text("hello");
+text(text = "abc", size = 4);

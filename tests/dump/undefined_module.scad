@@ -1,0 +1,3 @@
+nosuchmodule();
+cube();
+nosuchmodule() sphere();

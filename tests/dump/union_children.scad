@@ -1,0 +1,2 @@
+union() { cube(); sphere(); }
+union() cube();

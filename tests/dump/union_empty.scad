@@ -1,0 +1,3 @@
+union();
+union() {}
+union() { union(); }

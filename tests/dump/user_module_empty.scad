@@ -1,0 +1,5 @@
+module nothing() {}
+nothing();
+module one() cube();
+one();
+nothing() cube();

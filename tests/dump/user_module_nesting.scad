@@ -1,0 +1,4 @@
+module a() { b(); b(); }
+module b() { c(); }
+module c() { cube(); }
+a();
