@@ -6,9 +6,12 @@
 //
 // Names are interned to small integers (Sym) once per AST node, so a lookup is a scan of a
 // few ints in a flat vector; frames are heap objects only because closures may keep them.
+// Frames are counted with LocalPtr (plain, not atomic, reference counts; see value.h).
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <new>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -40,20 +43,79 @@ struct Binding {
   Value value;
 };
 
-class Context : public std::enable_shared_from_this<Context> {
+/// The bindings of one frame: a vector with room for a few bindings inside the frame itself,
+/// so the usual call (up to kInline parameters) allocates the frame and nothing else.
+class BindingList {
  public:
-  explicit Context(std::shared_ptr<const Context> parentContext)
-      : parent(std::move(parentContext)) {}
+  static constexpr size_t kInline = 4;
+  BindingList() = default;
+  BindingList(const BindingList& o) { append(o); }
+  BindingList& operator=(const BindingList& o) {
+    if (this != &o) {
+      clear();
+      append(o);
+    }
+    return *this;
+  }
+  ~BindingList() {
+    clear();
+    if (data_ != local()) ::operator delete(data_);
+  }
 
-  std::shared_ptr<const Context> parent;
-  std::vector<Binding> vars;
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  Binding* begin() { return data_; }
+  Binding* end() { return data_ + size_; }
+  const Binding* begin() const { return data_; }
+  const Binding* end() const { return data_ + size_; }
+  Binding& operator[](size_t i) { return data_[i]; }
+  const Binding& operator[](size_t i) const { return data_[i]; }
+
+  void reserve(size_t n) {
+    if (n <= capacity_) return;
+    Binding* fresh = static_cast<Binding*>(::operator new(n * sizeof(Binding)));
+    for (size_t i = 0; i < size_; ++i) {
+      new (fresh + i) Binding(std::move(data_[i]));
+      data_[i].~Binding();
+    }
+    if (data_ != local()) ::operator delete(data_);
+    data_ = fresh;
+    capacity_ = n;
+  }
+  void push_back(Binding b) {
+    if (size_ == capacity_) reserve(capacity_ * 2);
+    new (data_ + size_) Binding(std::move(b));
+    ++size_;
+  }
+  void clear() {
+    for (size_t i = 0; i < size_; ++i) data_[i].~Binding();
+    size_ = 0;
+  }
+
+ private:
+  Binding* local() { return reinterpret_cast<Binding*>(storage_); }
+  void append(const BindingList& o) {
+    reserve(size_ + o.size_);
+    for (const Binding& b : o) push_back(b);
+  }
+  Binding* data_ = local();
+  size_t size_ = 0, capacity_ = kInline;
+  alignas(Binding) unsigned char storage_[kInline * sizeof(Binding)];
+};
+
+class Context : public std::__enable_shared_from_this<Context, __gnu_cxx::_S_single> {
+ public:
+  explicit Context(LocalPtr<const Context> parentContext) : parent(std::move(parentContext)) {}
+
+  LocalPtr<const Context> parent;
+  BindingList vars;
   const ScopeTable* defs = nullptr;
   /// Contexts of `use`d files, consulted after `defs` (file contexts only).
-  std::vector<std::shared_ptr<const Context>> used;
+  std::vector<LocalPtr<const Context>> used;
   /// Set on a user module's context: the instantiation that called it and the context the
   /// instantiation was evaluated in (children() evaluates there).
   const ast::ModuleInstantiation* instantiation = nullptr;
-  std::shared_ptr<const Context> callerContext;
+  LocalPtr<const Context> callerContext;
   bool hasDollar = false;
   /// The context of a `use`d file (re-created, assignments evaluated, for each call into it).
   bool library = false;
@@ -79,7 +141,10 @@ class Context : public std::enable_shared_from_this<Context> {
     vars.push_back(Binding{s, std::move(v)});
   }
 };
-using ContextPtr = std::shared_ptr<Context>;
-using ConstContextPtr = std::shared_ptr<const Context>;
+using ContextPtr = LocalPtr<Context>;
+using ConstContextPtr = LocalPtr<const Context>;
+inline ContextPtr makeContext(ConstContextPtr parent) {
+  return makeLocal<Context>(std::move(parent));
+}
 
 }  // namespace scad

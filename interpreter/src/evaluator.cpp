@@ -1,6 +1,8 @@
 // The evaluator: see evaluator.h for the design notes.
 #include "evaluator.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -65,6 +67,27 @@ bool isLiteralNumber(const ast::Expr& e) {
          isLiteralNumber(*e.operands[0]);
 }
 
+// An expression whose evaluation cannot print anything or fail: literals, negated numbers and
+// vectors of such (a default value the call overrides need not be evaluated).
+bool isConstant(const ast::Expr& e) {
+  using K = ast::ExprKind;
+  switch (e.kind) {
+    case K::Number:
+    case K::Bool:
+    case K::String:
+    case K::Undef:
+      return true;
+    case K::Unary:
+      return isLiteralNumber(e);
+    case K::Vector:
+      for (const auto& o : e.operands)
+        if (!o || !isConstant(*o)) return false;
+      return true;
+    default:
+      return false;
+  }
+}
+
 struct UnitsGuard {
   long& units;
   int amount;
@@ -81,7 +104,12 @@ struct DynamicMark {
 
 // ---------------------------------------------------------------- names and tables
 
-Evaluator::Evaluator(Log& log, std::string mainFile) : log_(log), mainFile_(std::move(mainFile)) {
+namespace {
+std::atomic<unsigned> evaluatorTags{0};
+}
+
+Evaluator::Evaluator(Log& log, std::string mainFile)
+    : log_(log), tag_(++evaluatorTags), mainFile_(std::move(mainFile)) {
   symFn = intern("$fn");
   symFa = intern("$fa");
   symFs = intern("$fs");
@@ -89,6 +117,7 @@ Evaluator::Evaluator(Log& log, std::string mainFile) : log_(log), mainFile_(std:
   symParentModules = intern("$parent_modules");
   symParentModule = intern("parent_module");
   symIsUndef = intern("is_undef");
+  lenFunction_ = findBuiltinFunction("len");
 }
 
 Sym Evaluator::intern(const std::string& name) {
@@ -183,7 +212,7 @@ const ScopeTable& Evaluator::table(const ast::Scope& scope) {
   for (const auto& m : scope.modules) t->modules[sym(m->name)] = m.get();
   std::unordered_map<Sym, size_t> position;
   for (const ast::Assignment& a : scope.assignments) {
-    Sym s = sym(a.name);
+    Sym s = sym(a);
     auto p = position.find(s);
     if (p == position.end()) {
       position.emplace(s, t->assignments.size());
@@ -202,7 +231,7 @@ const ScopeTable& Evaluator::table(const ast::Scope& scope) {
 // ---------------------------------------------------------------- contexts
 
 ContextPtr Evaluator::makeRootContext() {
-  auto root = std::make_shared<Context>(nullptr);
+  auto root = makeContext(ConstContextPtr());
   root->add(symFn, Value(0.0), true);
   root->add(symFa, Value(12.0), true);
   root->add(symFs, Value(2.0), true);
@@ -221,7 +250,7 @@ ContextPtr Evaluator::makeRootContext() {
 ContextPtr Evaluator::makeFileContext(const ast::Scope& scope, const ConstContextPtr& parent,
                                       const std::vector<ScopeTable::Hoisted>* assignments,
                                       std::vector<ConstContextPtr> used, bool library) {
-  auto c = std::make_shared<Context>(parent);
+  auto c = makeContext(parent);
   const ScopeTable& t = table(scope);
   c->defs = &t;
   c->used = std::move(used);
@@ -242,7 +271,7 @@ ContextPtr Evaluator::makeFileContext(const ast::Scope& scope, const ConstContex
 ConstContextPtr Evaluator::freshLibraryContext(const Context& lib) {
   // openscad evaluates a used file's top-level assignments again for every call into it,
   // with that file's context on the dynamic stack (the caller pops it, see DynamicMark).
-  auto c = std::make_shared<Context>(lib.parent);
+  auto c = makeContext(lib.parent);
   c->defs = lib.defs;
   c->used = lib.used;
   c->library = true;
@@ -380,8 +409,8 @@ bool Evaluator::iterate(const Value& v, const ast::Location& loc, F&& f) {
       return true;
     }
     case ValueType::Vector: {
-      auto keep = v.vecPtr();
-      for (const Value& x : *keep) f(x);
+      Value keep = v;  // the loop body may drop the last other reference
+      for (const Value& x : keep.vec()) f(x);
       return true;
     }
     case ValueType::String: {
@@ -410,7 +439,7 @@ bool Evaluator::iterate(const Value& v, const ast::Location& loc, F&& f) {
   }
 }
 
-Value Evaluator::eval(const ast::Expr& e, const ContextPtr& c) {
+Value Evaluator::evalNode(const ast::Expr& e, const ContextPtr& c) {
   struct Depth {
     int& d;
     ~Depth() { --d; }
@@ -436,7 +465,7 @@ Value Evaluator::eval(const ast::Expr& e, const ContextPtr& c) {
       return v;
     }
     case K::Identifier: {
-      Sym s = sym(e.text);
+      Sym s = sym(e);
       if (!dollar_[s]) {
         for (const Context* p = c.get(); p; p = p->parent.get())
           for (const Binding& b : p->vars)
@@ -531,7 +560,7 @@ Value Evaluator::eval(const ast::Expr& e, const ContextPtr& c) {
     case K::Member:
       return memberOp(eval(*e.operands[0], c), e.text);
     case K::Let: {
-      auto lc = std::make_shared<Context>(c);
+      auto lc = makeContext(c);
       DynamicMark mark{dynamic_, dynamic_.size()};
       assignSequential(e.args, lc);
       return eval(*e.operands[0], lc);
@@ -565,7 +594,7 @@ void Evaluator::assignSequential(const ast::AssignmentList& args, const ContextP
       log_.warning("Assignment without variable name " + v.toEchoString(), a.loc);
       continue;
     }
-    Sym s = sym(a.name);
+    Sym s = sym(a);
     if (c->find(s)) {
       log_.warning("Ignoring duplicate variable assignment " + a.name + " = " +
                        (a.expr ? printExpr(*a.expr) : std::string("undef")),
@@ -606,16 +635,16 @@ void Evaluator::evalListElement(const ast::Expr& e, const ContextPtr& c, ValueLi
       lcFor(e, 0, c, out);
       return;
     case K::LcForC: {
-      auto lc = std::make_shared<Context>(c);
+      auto lc = makeContext(c);
       DynamicMark mark{dynamic_, dynamic_.size()};
       assignSequential(e.args, lc);
       unsigned counter = 0;
       while (eval(*e.operands[0], lc).toBool()) {
         evalListElement(*e.operands[1], lc, out);
         if (counter++ == kMaxCForIterations) fail("For loop counter exceeded limit", e.loc);
-        auto next = std::make_shared<Context>(lc);
+        auto next = makeContext(lc);
         assignSequential(e.args2, next);
-        auto updated = std::make_shared<Context>(c);
+        auto updated = makeContext(c);
         updated->vars = lc->vars;
         updated->hasDollar = lc->hasDollar;
         for (Binding& b : next->vars) updated->set(b.sym, std::move(b.value), isDollar(b.sym));
@@ -640,8 +669,8 @@ void Evaluator::evalListElement(const ast::Expr& e, const ContextPtr& c, ValueLi
         evalListElement(operand, c, inner);
         for (const Value& v : inner) {
           if (v.isVector()) {
-            auto keep = v.vecPtr();
-            out.insert(out.end(), keep->begin(), keep->end());
+            const ValueList& items = v.vec();
+            out.insert(out.end(), items.begin(), items.end());
           } else if (v.isRange() || v.isString()) {
             iterate(v, e.loc, [&](const Value& x) { out.push_back(x); });
           } else if (!v.isUndef()) {
@@ -652,8 +681,8 @@ void Evaluator::evalListElement(const ast::Expr& e, const ContextPtr& c, ValueLi
       }
       Value v = eval(operand, c);
       if (v.isVector()) {
-        auto keep = v.vecPtr();
-        out.insert(out.end(), keep->begin(), keep->end());
+        const ValueList& items = v.vec();
+        out.insert(out.end(), items.begin(), items.end());
       } else if (v.isRange() || v.isString()) {
         iterate(v, e.loc, [&](const Value& x) { out.push_back(x); });
       } else if (!v.isUndef()) {
@@ -662,7 +691,7 @@ void Evaluator::evalListElement(const ast::Expr& e, const ContextPtr& c, ValueLi
       return;
     }
     case K::LcLet: {
-      auto lc = std::make_shared<Context>(c);
+      auto lc = makeContext(c);
       DynamicMark mark{dynamic_, dynamic_.size()};
       assignSequential(e.args, lc);
       evalListElement(*e.operands[0], lc, out);
@@ -680,14 +709,14 @@ void Evaluator::lcFor(const ast::Expr& e, size_t i, const ContextPtr& ctx, Value
   }
   const ast::Assignment& a = e.args[i];
   Value seq = a.expr ? eval(*a.expr, ctx) : Value();
-  Sym s = sym(a.name);
+  Sym s = sym(a);
   bool dollar = isDollar(s);
   if (i + 1 == e.args.size() && e.operands[0]->kind != ast::ExprKind::LcIf &&
       out.capacity() - out.size() < 64) {
     uint64_t n = seq.isRange() ? seq.range().numValues() : seq.isVector() ? seq.vec().size() : 0;
     if (n < kMaxLoopElements) out.reserve(out.size() + size_t(n));
   }
-  ContextPtr lc = std::make_shared<Context>(ctx);
+  ContextPtr lc = makeContext(ctx);
   lc->add(s, Value(), dollar);
   // openscad rebinds the one loop context in place, so function literals made in the loop all
   // see the last value; so do we.
@@ -790,31 +819,44 @@ Value Evaluator::callParentModule(const Arguments& args, const ast::Location& lo
 Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
   const ast::Expr& callee = *e.operands[0];
   if (callee.kind == ast::ExprKind::Identifier) {
-    Sym s = sym(callee.text);
+    Sym s = sym(callee);
     if (maybeVariable(s)) {
       Value var = lookupVariable(s, *c, callee.loc, true);
       if (var.isFunction()) {
         const FunctionValue& f = var.function();
-        return callFunction(callee.text, f.literal->args, f.literal->operands[0].get(), f.closure,
-                            e, c, e.loc);
+        return callFunction(callee.text, s, f.literal->args, f.literal->operands[0].get(),
+                            f.closure, e, c, e.loc);
       }
     }
     ConstContextPtr where;
     DynamicMark mark{dynamic_, dynamic_.size()};
     if (maybeFunction(s))
       if (const ast::FunctionDefinition* def = findFunction(s, *c, where))
-        return callFunction(def->name, def->params, def->body.get(), where, e, c, def->loc);
+        return callFunction(def->name, s, def->params, def->body.get(), where, e, c, def->loc);
     if (s == symParentModule) return callParentModule(evalArguments(e.args, c), e.loc);
     if (s == symIsUndef && e.args.size() == 1 && e.args[0].expr &&
         e.args[0].expr->kind == ast::ExprKind::Identifier) {
       // openscad looks the variable up silently here.
       const ast::Expr& id = *e.args[0].expr;
-      return Value(lookupVariable(sym(id.text), *c, id.loc, true).isUndef());
+      return Value(lookupVariable(sym(id), *c, id.loc, true).isUndef());
     }
     if (BuiltinFunction fn = builtin(s)) {
       try {
-        Arguments args = evalArguments(e.args, c);
-        return fn(args, log_, e.loc);
+        stackUnits_ += kBuiltinArgumentUnits;
+        UnitsGuard units{stackUnits_, kBuiltinArgumentUnits};
+        if (fn == lenFunction_ && e.args.size() == 1 && e.args[0].name.empty() && e.args[0].expr) {
+          Value v = eval(*e.args[0].expr, c);
+          if (v.isVector() || v.isString()) return Value(double(v.length()));
+          Arguments args{CallArgument{std::string(), std::move(v)}};
+          return fn(args, log_, e.loc);
+        }
+        Arguments args = takeArguments();
+        args.reserve(e.args.size());
+        for (const ast::Assignment& a : e.args)
+          args.push_back(CallArgument{a.name, a.expr ? eval(*a.expr, c) : Value()});
+        Value result = fn(args, log_, e.loc);
+        giveBack(args);
+        return result;
       } catch (EvalError& err) {
         trace(err, callee.text, e.loc);
         throw;
@@ -829,8 +871,8 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
     return Value();
   }
   const FunctionValue& fv = f.function();
-  return callFunction("function", fv.literal->args, fv.literal->operands[0].get(), fv.closure, e, c,
-                      e.loc);
+  return callFunction("function", -1, fv.literal->args, fv.literal->operands[0].get(), fv.closure,
+                      e, c, e.loc);
 }
 
 void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
@@ -843,14 +885,36 @@ void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
   size_t positionalGiven = 0;
   for (const ast::Assignment& a : callArgs)
     if (a.name.empty()) ++positionalGiven;
+  fc.vars.reserve(params.size() + 2);
   for (size_t k = 0; k < params.size(); ++k) {
     const ast::Assignment& p = params[k];
-    Sym s = sym(p.name);
-    bool skip = k < positionalGiven && p.expr && isLiteralNumber(*p.expr);
+    Sym s = sym(p);
+    bool skip = k < positionalGiven && p.expr && isConstant(*p.expr);
     fc.add(s, p.expr && !skip ? eval(*p.expr, defMutable) : Value(), isDollar(s));
   }
+  // The usual call: positional arguments only, distinct parameter names. Argument k binds
+  // parameter k (what the general resolution below does for such calls, warnings included).
+  if (positionalGiven == callArgs.size()) {
+    size_t bound = std::min(positionalGiven, params.size());
+    bool distinct = true;
+    for (size_t i = 1; i < bound && distinct; ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (fc.vars[i].sym == fc.vars[j].sym) distinct = false;
+    if (distinct) {
+      if (positionalGiven > params.size())
+        log_.warning("Too many unnamed arguments supplied", callLoc);
+      stackUnits_ += kArgumentUnits;
+      UnitsGuard units{stackUnits_, kArgumentUnits};
+      for (size_t k = 0; k < bound; ++k) {
+        const ast::Assignment& a = callArgs[k];
+        Binding& b = fc.vars[k];
+        b.value = a.expr ? eval(*a.expr, caller) : Value();
+        if (isDollar(b.sym)) fc.hasDollar = true;
+      }
+      return;
+    }
+  }
   // Resolve call arguments to parameter names, with openscad's warnings.
-  fc.vars.reserve(params.size() + 2);
   // Resolved (parameter, argument) pairs; a fixed buffer for the usual small calls.
   struct Pairs {
     std::pair<Sym, const ast::Assignment*> small[8];
@@ -873,7 +937,7 @@ void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
   for (const ast::Assignment& a : callArgs) {
     if (a.name.empty()) {
       if (positional < params.size()) {
-        Sym s = sym(params[positional++].name);
+        Sym s = sym(params[positional++]);
         bool found = false;
         for (auto& r : resolved)
           if (r.first == s) {
@@ -886,7 +950,7 @@ void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
         tooMany = true;
       }
     } else {
-      Sym s = sym(a.name);
+      Sym s = sym(a);
       bool found = false;
       for (auto& r : resolved)
         if (r.first == s) {
@@ -913,14 +977,14 @@ void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
   }
 }
 
-Value Evaluator::callFunction(const std::string& fname, const ast::AssignmentList& params,
+Value Evaluator::callFunction(const std::string& fname, Sym self, const ast::AssignmentList& params,
                               const ast::Expr* body, const ConstContextPtr& defCtx,
                               const ast::Expr& callExpr, const ContextPtr& caller,
                               const ast::Location& tailLimitLoc) {
   enterFrame(kFunctionUnits, "function", fname, callExpr.loc);
   UnitsGuard units{stackUnits_, kFunctionUnits};
   try {
-    auto fc = std::make_shared<Context>(defCtx);
+    auto fc = makeContext(defCtx);
     bindParameters(*fc, params, defCtx, callExpr.args, caller, callExpr.loc);
     unsigned counter = 0;
     // Like openscad, `$` bindings made by let in one tail iteration stay visible in the next.
@@ -941,7 +1005,7 @@ Value Evaluator::callFunction(const std::string& fname, const ast::AssignmentLis
         if (x->kind == K::Ternary) {
           x = x->operands[eval(*x->operands[0], lc).toBool() ? 1 : 2].get();
         } else if (x->kind == K::Let) {
-          auto next = std::make_shared<Context>(lc);
+          auto next = makeContext(lc);
           assignSequential(x->args, next);
           if (next->hasDollar) alive.push_back(next);
           lc = std::move(next);
@@ -952,8 +1016,8 @@ Value Evaluator::callFunction(const std::string& fname, const ast::AssignmentLis
         } else if (x->kind == K::Echo) {
           doEcho(x->args, lc);
           x = x->operands.empty() ? nullptr : x->operands[0].get();
-        } else if (x->kind == K::Call && fname != "function" &&
-                   x->operands[0]->kind == K::Identifier && x->operands[0]->text == fname) {
+        } else if (x->kind == K::Call && self >= 0 && x->operands[0]->kind == K::Identifier &&
+                   sym(*x->operands[0]) == self) {
           tail = x;
           break;
         } else {
@@ -962,7 +1026,7 @@ Value Evaluator::callFunction(const std::string& fname, const ast::AssignmentLis
         }
       }
       if (!tail) return result;
-      auto next = std::make_shared<Context>(defCtx);
+      auto next = makeContext(defCtx);
       bindParameters(*next, params, defCtx, tail->args, lc, tail->loc);
       fc = std::move(next);
       if (counter++ == kMaxTailCalls)
@@ -991,7 +1055,7 @@ void Evaluator::evalScope(const ast::Scope& scope, const ContextPtr& parent,
     return;
   }
   const ScopeTable& t = table(scope);
-  auto c = std::make_shared<Context>(parent);
+  auto c = makeContext(parent);
   c->defs = &t;
   c->hasDollar = t.hasDollarAssignment;
   DynamicScope ds(*this, c.get());
@@ -1058,13 +1122,13 @@ void Evaluator::instantiate(const ast::ModuleInstantiation& inst, const ContextP
                      "The assign() module will be removed in future releases. Use a regular "
                      "assignment instead.",
                      &inst.loc);
-      auto lc = std::make_shared<Context>(c);
+      auto lc = makeContext(c);
       DynamicMark mark{dynamic_, dynamic_.size()};
       if (n == "let") {
         assignSequential(inst.args, lc);
       } else {
         for (const ast::Assignment& a : inst.args) {
-          Sym as = sym(a.name);
+          Sym as = sym(a);
           lc->set(as, a.expr ? eval(*a.expr, c) : Value(), isDollar(as));
         }
         if (lc->hasDollar) dynamic_.push_back(lc.get());
@@ -1092,7 +1156,7 @@ void Evaluator::instantiate(const ast::ModuleInstantiation& inst, const ContextP
     if (BuiltinModule bm = findBuiltinModule(n)) {
       Arguments args = evalArguments(inst.args, c);
       // `$` arguments of a builtin are seen by its children (and its own $fn lookups).
-      auto ac = std::make_shared<Context>(c);
+      auto ac = makeContext(c);
       for (const CallArgument& a : args)
         if (!a.name.empty() && a.name[0] == '$') ac->set(intern(a.name), a.value, true);
       DynamicScope ds(*this, ac.get());
@@ -1125,7 +1189,7 @@ void Evaluator::instantiateUserModule(const ast::ModuleDefinition& def,
     ~Pop() { s.pop_back(); }
   } pop{moduleStack_};
 
-  auto mc = std::make_shared<Context>(defCtx);
+  auto mc = makeContext(defCtx);
   mc->instantiation = &inst;
   mc->callerContext = c;
   bindParameters(*mc, def.params, defCtx, inst.args, c, inst.loc);
@@ -1160,7 +1224,7 @@ void Evaluator::instantiateChildrenStatement(const ast::ModuleInstantiation& ins
   if (scope &&
       (!scope->assignments.empty() || !scope->functions.empty() || !scope->modules.empty())) {
     const ScopeTable& t = table(*scope);
-    cc = std::make_shared<Context>(callerCtx);
+    cc = makeContext(callerCtx);
     cc->defs = &t;
     cc->hasDollar = t.hasDollarAssignment;
     evalHoisted(t, *cc);
@@ -1247,10 +1311,10 @@ void Evaluator::forLoop(const ast::AssignmentList& args, size_t index, const Con
   }
   const ast::Assignment& a = args[index];
   Value seq = a.expr ? eval(*a.expr, c) : Value();
-  Sym s = sym(a.name);
+  Sym s = sym(a);
   bool dollar = isDollar(s);
   iterate(seq, loc, [&](const Value& v) {
-    auto lc = std::make_shared<Context>(c);
+    auto lc = makeContext(c);
     lc->add(s, v, dollar);
     DynamicScope ds(*this, lc.get());
     forLoop(args, index + 1, lc, loc, body);

@@ -120,6 +120,20 @@ class Evaluator {
     return s;
   }
 
+  /// Interned symbol of an identifier's text / an assignment's name, cached on the node.
+  Sym sym(const ast::Expr& e) {
+    if (e.symOwner == tag_) return e.sym;
+    e.sym = sym(e.text);
+    e.symOwner = tag_;
+    return e.sym;
+  }
+  Sym sym(const ast::Assignment& a) {
+    if (a.symOwner == tag_) return a.sym;
+    a.sym = sym(a.name);
+    a.symOwner = tag_;
+    return a.sym;
+  }
+
   /// Records every name a file can bind as a variable or define as a function, so calls of
   /// builtins skip the variable and definition lookups that cannot succeed.
   void scanNames(const ast::File& file);
@@ -140,7 +154,18 @@ class Evaluator {
   Value lookupVariable(Sym s, const Context& c, const ast::Location& loc, bool silent = false);
 
   // ---- expressions
-  Value eval(const ast::Expr& e, const ContextPtr& c);
+  Value eval(const ast::Expr& e, const ContextPtr& c) {
+    // Leaves inline: numbers and variables found lexically (most evaluations are these).
+    if (e.kind == ast::ExprKind::Number) return Value(e.number);
+    if (e.kind == ast::ExprKind::Identifier) {
+      Sym s = sym(e);
+      if (!dollar_[s])
+        for (const Context* p = c.get(); p; p = p->parent.get())
+          for (const Binding& b : p->vars)
+            if (b.sym == s) return b.value;
+    }
+    return evalNode(e, c);
+  }
 
   // ---- instantiation
   /// Instantiates one statement in `c`, appending its node (if any) to `out`.
@@ -188,6 +213,22 @@ class Evaluator {
   friend class DynamicScope;
   struct CallArgs;
 
+  /// eval() of everything but the inline leaves.
+  Value evalNode(const ast::Expr& e, const ContextPtr& c);
+  /// Argument lists for builtin calls, reused (a call does not allocate one).
+  std::vector<Arguments> argumentPool_;
+  Arguments takeArguments() {
+    if (argumentPool_.empty()) return Arguments();
+    Arguments a = std::move(argumentPool_.back());
+    argumentPool_.pop_back();
+    return a;
+  }
+  void giveBack(Arguments& a) {
+    a.clear();
+    argumentPool_.push_back(std::move(a));
+  }
+  BuiltinFunction lenFunction_ = nullptr;
+
   void instantiateUserModule(const ast::ModuleDefinition& def, const ConstContextPtr& defCtx,
                              const ast::ModuleInstantiation& inst, const ContextPtr& c,
                              std::vector<NodePtr>& out);
@@ -207,7 +248,9 @@ class Evaluator {
   ConstContextPtr freshLibraryContext(const Context& lib);
 
   Value evalCall(const ast::Expr& e, const ContextPtr& c);
-  Value callFunction(const std::string& fname, const ast::AssignmentList& params,
+  /// `self` is the symbol the function was called by (-1 for an anonymous call): a call of
+  /// that name in tail position loops instead of recursing.
+  Value callFunction(const std::string& fname, Sym self, const ast::AssignmentList& params,
                      const ast::Expr* body, const ConstContextPtr& defCtx,
                      const ast::Expr& callExpr, const ContextPtr& caller,
                      const ast::Location& tailLimitLoc);
@@ -231,6 +274,8 @@ class Evaluator {
                   const ast::Location& loc);
 
   Log& log_;
+  /// This evaluator's tag in the AST's symbol caches (unique per Evaluator in the process).
+  unsigned tag_;
   std::string mainFile_;
   std::vector<std::string> names_;
   std::vector<char> dollar_;  // by Sym: the name starts with '$'

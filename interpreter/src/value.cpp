@@ -27,8 +27,8 @@ const std::string& emptyString() {
   return empty;
 }
 
-const std::shared_ptr<const ValueList>& emptyList() {
-  static const std::shared_ptr<const ValueList> empty = std::make_shared<const ValueList>();
+const ValueList& emptyList() {
+  static const ValueList empty;
   return empty;
 }
 
@@ -123,28 +123,21 @@ uint64_t RangeValue::numValues() const {
 // Construction and access
 
 Value::Value(std::string s)
-    : type_(ValueType::String), ptr_(std::make_shared<const StringPayload>(std::move(s))) {}
+    : type_(ValueType::String), ptr_(makeLocal<const StringPayload>(std::move(s))) {}
 
 Value::Value(ValueList v) : type_(ValueType::Vector) {
-  if (v.empty()) {
-    ptr_ = emptyList();
-  } else {
-    ptr_ = std::make_shared<const ValueList>(std::move(v));
-  }
+  if (!v.empty()) ptr_ = makeLocal<const ValueList>(std::move(v));
 }
 
 Value::Value(std::shared_ptr<const ValueList> v) : type_(ValueType::Vector) {
-  if (v) {
-    ptr_ = std::move(v);
-  } else {
-    ptr_ = emptyList();
-  }
+  // Values count references without atomics (see LocalPtr): the list is copied.
+  if (v && !v->empty()) ptr_ = makeLocal<const ValueList>(*v);
 }
 
-Value::Value(RangeValue r) : type_(ValueType::Range), ptr_(std::make_shared<const RangeValue>(r)) {}
+Value::Value(RangeValue r) : type_(ValueType::Range), ptr_(makeLocal<const RangeValue>(r)) {}
 
 Value::Value(FunctionValue f)
-    : type_(ValueType::Function), ptr_(std::make_shared<const FunctionValue>(std::move(f))) {}
+    : type_(ValueType::Function), ptr_(makeLocal<const FunctionValue>(std::move(f))) {}
 
 const std::string& Value::str() const {
   if (type_ != ValueType::String) return emptyString();
@@ -157,13 +150,16 @@ bool Value::isAscii() const {
 }
 
 const ValueList& Value::vec() const {
-  if (type_ != ValueType::Vector) return *emptyList();
+  if (type_ != ValueType::Vector || !ptr_) return emptyList();
   return *static_cast<const ValueList*>(ptr_.get());
 }
 
 std::shared_ptr<const ValueList> Value::vecPtr() const {
-  if (type_ != ValueType::Vector) return emptyList();
-  return std::static_pointer_cast<const ValueList>(ptr_);
+  if (type_ != ValueType::Vector || !ptr_)
+    return std::shared_ptr<const ValueList>(std::shared_ptr<const ValueList>(), &emptyList());
+  LocalPtr<const void> keep = ptr_;
+  return std::shared_ptr<const ValueList>(static_cast<const ValueList*>(ptr_.get()),
+                                          [keep](const ValueList*) mutable { keep.reset(); });
 }
 
 const RangeValue& Value::range() const {

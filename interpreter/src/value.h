@@ -16,6 +16,17 @@ namespace scad {
 
 class Value;
 using ValueList = std::vector<Value>;
+
+/// Shared ownership with plain (not atomic) reference counts, for the evaluator's values and
+/// contexts: they are made, copied and dropped by one evaluation thread. An evaluation's
+/// results may be handed to another thread after it finished (thread join), never shared
+/// between threads that run at the same time.
+template <typename T>
+using LocalPtr = std::__shared_ptr<T, __gnu_cxx::_S_single>;
+template <typename T, typename... Args>
+LocalPtr<T> makeLocal(Args&&... args) {
+  return std::__make_shared<T, __gnu_cxx::_S_single>(std::forward<Args>(args)...);
+}
 class Log;
 class Context;  // the evaluator's lexical environment (see evaluator); closures hold one
 
@@ -35,7 +46,7 @@ struct RangeValue {
 /// A function value: a function literal, together with the context it was created in.
 struct FunctionValue {
   std::shared_ptr<const ast::Expr> literal;  // kind == FunctionLiteral
-  std::shared_ptr<const Context> closure;
+  LocalPtr<const Context> closure;
 };
 
 enum class ValueType { Undef, Bool, Number, String, Vector, Range, Function };
@@ -72,7 +83,9 @@ class Value {
   bool getDouble(double& out) const;
   const std::string& str() const;  // precondition: isString()
   const ValueList& vec() const;    // precondition: isVector()
-  /// The shared element list (by value: the payload is stored type-erased).
+  /// The shared element list (by value: the payload is stored type-erased). The returned
+  /// pointer keeps the list alive; it is for callers outside the evaluation thread's hot
+  /// paths (it allocates). Evaluator code keeps a Value copy and uses vec() instead.
   std::shared_ptr<const ValueList> vecPtr() const;
   const RangeValue& range() const;  // precondition: isRange()
   const FunctionValue& function() const;
@@ -102,7 +115,7 @@ class Value {
  private:
   ValueType type_ = ValueType::Undef;
   double num_ = 0;
-  std::shared_ptr<const void> ptr_;  // std::string, ValueList, RangeValue or FunctionValue
+  LocalPtr<const void> ptr_;  // string payload, ValueList, RangeValue or FunctionValue; null for []
 };
 
 /// OpenSCAD number formatting (double-conversion, 6 significant digits, "-0" printed as "0",

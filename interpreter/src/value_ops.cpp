@@ -282,9 +282,10 @@ Value multiplyVectors(const ValueList& a, const ValueList& b, Log& log, const as
   return Value();
 }
 
-// One-character ASCII strings, made once: indexing strings in loops is common.
+// One-character ASCII strings, made once per thread (Values count references without atomics):
+// indexing strings in loops is common.
 const Value& asciiCharacter(char c) {
-  static const std::vector<Value> table = [] {
+  thread_local const std::vector<Value> table = [] {
     std::vector<Value> t;
     for (int i = 0; i < 128; ++i) t.push_back(Value(std::string(1, static_cast<char>(i))));
     return t;

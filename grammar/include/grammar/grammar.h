@@ -30,6 +30,10 @@ struct Assignment {
   std::string name;
   ExprPtr expr;  // may be null for a parameter without default
   Location loc;
+  /// Evaluator cache, not part of the tree: the interpreter's symbol for `name`, valid while
+  /// symOwner is that interpreter's tag (see scad::Evaluator::sym).
+  mutable int sym = -1;
+  mutable unsigned symOwner = 0;
 };
 using AssignmentList = std::vector<Assignment>;
 
@@ -99,6 +103,10 @@ struct Expr {
   Location loc;
   /// Parenthesised in the source: `(x)` (kept because some printing depends on it).
   bool parenthesized = false;
+  /// Evaluator cache, not part of the tree: the interpreter's symbol for `text`
+  /// (identifiers), valid while symOwner is that interpreter's tag (see scad::Evaluator::sym).
+  mutable int sym = -1;
+  mutable unsigned symOwner = 0;
 };
 
 struct Scope;
