@@ -1,8 +1,13 @@
 // Builtin modules: argument resolution into Nodes whose parameters are those openscad's
 // `.csg` dump prints, in its order (transforms become one 4x4 `multmatrix`).
+#include <sys/stat.h>
+
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
 #include <map>
 
 #include "evaluator.h"
@@ -109,13 +114,14 @@ void addFragments(Evaluator& ev, Node& n, const ast::ModuleInstantiation* inst =
     return v.getDouble(d) ? d : dflt;
   };
   double fn = num("$fn", 0), fa = num("$fa", 12), fs = num("$fs", 2);
-  if (fa < 0.01) {
-    if (inst) ev.log().warning("$fa too small - clamping to 0.010000", inst->loc);
-    fa = 0.01;
-  }
+  // openscad checks $fs before $fa.
   if (fs < 0.01) {
     if (inst) ev.log().warning("$fs too small - clamping to 0.010000", inst->loc);
     fs = 0.01;
+  }
+  if (fa < 0.01) {
+    if (inst) ev.log().warning("$fa too small - clamping to 0.010000", inst->loc);
+    fa = 0.01;
   }
   n.params.emplace_back("$fn", Param::makeNumber(fn));
   n.params.emplace_back("$fa", Param::makeNumber(fa));
@@ -128,6 +134,46 @@ bool allNumbers(const Value& v, size_t n) {
   for (const Value& x : v.vec())
     if (!x.getDouble(d)) return false;
   return true;
+}
+
+// A file argument as openscad keeps it: a string as is, any other defined value as str() prints
+// it (import(file = 3) looks for "3"), "" for undef.
+std::string fileArgument(const Value* v) {
+  if (!v || v->isUndef()) return "";
+  return v->isString() ? v->str() : v->toString();
+}
+
+// openscad dumps the modification time of an imported file (whole seconds) as `timestamp`, 0
+// when the file cannot be found. A relative name is relative to the folder of the file that
+// holds the call; node locations name files relative to the main file's folder.
+double fileTimestamp(Evaluator& ev, const ast::Location& loc, const std::string& name) {
+  if (name.empty()) return 0;
+  namespace fs = std::filesystem;
+  fs::path p(name);
+  if (p.is_relative()) {
+    fs::path dir = fs::path(loc.fileName()).parent_path();
+    if (dir.is_relative()) dir = fs::path(ev.log().mainDirectory()) / dir;
+    p = dir / p;
+  }
+  struct stat st;
+  if (::stat(p.c_str(), &st) != 0) return 0;
+  return double(st.st_mtime);
+}
+
+// The extrusions' convexity: a whole number; anything below 1 (or not a number) is the default.
+double extrudeConvexity(const Value* v, double dflt) {
+  double d;
+  if (!v || !v->getDouble(d) || !(d >= 1) || d > 2147483647.0) return dflt;
+  return std::trunc(d);
+}
+
+// The one DEPRECATED line openscad prints per run, without a location, for an extrusion that
+// reads a file.
+void deprecateFileReading(Evaluator& ev, const char* module) {
+  if (!ev.log().firstTime(std::string("file in ") + module)) return;
+  ev.log().message(Severity::Deprecated, std::string("Support for reading files in ") + module +
+                                             " will be removed in future releases. Use a child "
+                                             "import() instead.");
 }
 
 bool numbers(const Value& v, size_t n, double* out) {
@@ -293,27 +339,60 @@ NodePtr polygon(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argum
   return n;
 }
 
+// A script name as openscad prints it after harfbuzz read it as an ISO 15924 tag: the first
+// four bytes, the first upper-cased and the rest lower-cased ("latin" -> "Lati", "ARAB" ->
+// "Arab"), when that looks like a tag; otherwise (too short, not letters, the unknown script
+// "Zzzz") the name as given.
+std::string scriptTag(const std::string& s) {
+  if (s.empty()) return s;
+  std::string tag = s.substr(0, 4);
+  while (tag.size() < 4) tag += ' ';
+  tag[0] = char(static_cast<unsigned char>(tag[0]) & 0xDF);
+  for (int i = 1; i < 4; ++i) tag[i] = char(static_cast<unsigned char>(tag[i]) | 0x20);
+  auto byte = [&](int i) { return static_cast<unsigned char>(tag[i]); };
+  bool looksLikeTag = (byte(0) & 0xE0) == 0x40 && (byte(1) & 0xE0) == 0x60 &&
+                      (byte(2) & 0xE0) == 0x60 && (byte(3) & 0xE0) == 0x60;
+  return looksLikeTag && tag != "Zzzz" ? tag : s;
+}
+
+// The scripts harfbuzz writes right to left (the direction text() takes from a given script).
+bool rightToLeftScript(const std::string& tag) {
+  static const char* const rtl[] = {"Arab", "Hebr", "Syrc", "Thaa", "Cprt", "Khar", "Phnx", "Nkoo",
+                                    "Lydi", "Avst", "Armi", "Phli", "Prti", "Sarb", "Orkh", "Samr",
+                                    "Mand", "Mend", "Nbat", "Narb", "Palm", "Phlp", "Hatr", "Hung",
+                                    "Adlm", "Rohg", "Sogo", "Sogd", "Elym", "Chrs", "Yezi", "Ougr"};
+  for (const char* r : rtl)
+    if (tag == r) return true;
+  return false;
+}
+
 NodePtr text(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
              const ContextPtr&) {
-  Args a(ev, inst, args,
-         {"text", "size", "font", "halign", "valign", "spacing", "direction", "language", "script"},
-         {});
-  auto str = [&](const char* k, const char* dflt) {
+  Args a(ev, inst, args, {"text", "size", "font"},
+         {"halign", "valign", "spacing", "direction", "language", "script"});
+  auto given = [&](const char* k) {
     const Value* v = a.get(k);
-    return Param::makeString(v && v->isString() ? v->str() : std::string(dflt));
+    return v && v->isString();
   };
+  auto str = [&](const char* k, const char* dflt) {
+    return Param::makeString(given(k) ? a.get(k)->str() : std::string(dflt));
+  };
+  std::string script = given("script") ? scriptTag(a.get("script")->str()) : "";
   auto n = node("text");
   n->params.emplace_back("text", str("text", ""));
   n->params.emplace_back("size", Param::makeNumber(a.number("size", 10)));
   n->params.emplace_back("spacing", Param::makeNumber(a.number("spacing", 1)));
   n->params.emplace_back("font", str("font", ""));
-  n->params.emplace_back("direction", str("direction", "ltr"));
+  n->params.emplace_back("direction",
+                         given("direction")
+                             ? str("direction", "ltr")
+                             : Param::makeString(rightToLeftScript(script) ? "rtl" : "ltr"));
   n->params.emplace_back("language", str("language", "en"));
   // openscad prints the script only when it has one (given, or detected from non-empty text).
   {
     const Value* t = a.get("text");
     if (a.has("script") || (t && t->isString() && !t->str().empty()))
-      n->params.emplace_back("script", str("script", "Latn"));
+      n->params.emplace_back("script", Param::makeString(script.empty() ? "Latn" : script));
   }
   n->params.emplace_back("halign", str("halign", "left"));
   n->params.emplace_back("valign", str("valign", "baseline"));
@@ -330,10 +409,10 @@ NodePtr importFile(Evaluator& ev, const Arguments& args, const char* deprecatedN
                      &inst.loc);
   Args a(ev, inst, args, {"file", "layer", "convexity", "origin", "scale"},
          {"width", "height", "filename", "center", "dpi", "id"});
-  const Value* f = a.get("file");
+  std::string file = fileArgument(a.get("file"));
   const Value* layer = a.get("layer");
   auto n = node("import");
-  n->params.emplace_back("file", Param::makeString(f && f->isString() ? f->str() : ""));
+  n->params.emplace_back("file", Param::makeString(file));
   n->params.emplace_back("layer",
                          Param::makeString(layer && layer->isString() ? layer->str() : ""));
   double o[2] = {0, 0};
@@ -342,7 +421,7 @@ NodePtr importFile(Evaluator& ev, const Arguments& args, const char* deprecatedN
   n->params.emplace_back("scale", Param::makeNumber(a.number("scale", 1)));
   n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
   addFragments(ev, *n);
-  n->params.emplace_back("timestamp", Param::makeNumber(0));
+  n->params.emplace_back("timestamp", Param::makeNumber(fileTimestamp(ev, inst.loc, file)));
   return n;
 }
 
@@ -366,12 +445,12 @@ NodePtr importDxf(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arg
 NodePtr surface(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                 const ContextPtr&) {
   Args a(ev, inst, args, {"file", "center", "convexity"}, {"invert"});
-  const Value* f = a.get("file");
+  std::string file = fileArgument(a.get("file"));
   auto n = node("surface");
-  n->params.emplace_back("file", Param::makeString(f && f->isString() ? f->str() : ""));
+  n->params.emplace_back("file", Param::makeString(file));
   n->params.emplace_back("center", Param::makeBool(a.flag("center")));
-  n->params.emplace_back("invert", Param::makeBool(a.boolean("invert", false)));
-  n->params.emplace_back("timestamp", Param::makeNumber(0));
+  n->params.emplace_back("invert", Param::makeBool(a.flag("invert")));
+  n->params.emplace_back("timestamp", Param::makeNumber(fileTimestamp(ev, inst.loc, file)));
   return n;
 }
 
@@ -381,22 +460,15 @@ NodePtr translate(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arg
                   const ContextPtr& ctx) {
   Args a(ev, inst, args, {"v"}, {});
   Matrix m = identity();
-  double v[3] = {0, 0, 0};
-  {
-    const Value* x = a.get("v");
-    if (!x || (!allNumbers(*x, 3) && !allNumbers(*x, 2)))
-      ev.log().warning("Unable to convert translate(" + (x ? x->toEchoString() : "undef") +
-                           ") parameter to a vec3 or vec2 of numbers",
-                       inst.loc);
+  // Only a vec2 or vec3 of numbers moves; anything else warns and leaves the identity.
+  const Value* x = a.get("v");
+  if (x && (allNumbers(*x, 3) || allNumbers(*x, 2))) {
+    for (size_t i = 0; i < x->vec().size(); ++i) x->vec()[i].getDouble(m[i][3]);
+  } else {
+    ev.log().warning("Unable to convert translate(" + (x ? x->toEchoString() : "undef") +
+                         ") parameter to a vec3 or vec2 of numbers",
+                     inst.loc);
   }
-  if (const Value* x = a.get("v")) {
-    if (x->isVector())
-      for (size_t i = 0; i < 3 && i < x->vec().size(); ++i) {
-        double d;
-        if (x->vec()[i].getDouble(d)) v[i] = d;
-      }
-  }
-  for (int i = 0; i < 3; ++i) m[i][3] = v[i];
   return withChildren(matrixNode(m), ev, inst, ctx);
 }
 
@@ -428,32 +500,44 @@ NodePtr rotate(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
     ev.log().warning("When parameter a is supplied as vector, v is ignored rotate(a=" +
                          av->toEchoString() + ", v=" + a.get("v")->toEchoString() + ")",
                      inst.loc);
-  {
-    double d;
-    if (!av || !(av->isVector() || av->getDouble(d)))
+  if (av && av->isVector()) {
+    const ValueList& xs = av->vec();
+    bool ok = xs.size() <= 3;
+    if (ok) {
+      // openscad reads the angles from the last to the first; an element that is not a number
+      // takes the value read just before it (the next element's, 0 for the last).
+      double r[3] = {0, 0, 0}, last = 0;
+      for (size_t k = xs.size(); k-- > 0;) {
+        double d;
+        if (xs[k].getDouble(d))
+          last = d;
+        else
+          ok = false;
+        r[k] = last;
+      }
+      m = multiply(rotationZ(r[2]), multiply(rotationY(r[1]), rotationX(r[0])));
+    }
+    if (!ok)
+      ev.log().warning("Problem converting rotate(a=" + av->toEchoString() + ") parameter",
+                       inst.loc);
+  } else {
+    double angle = 0;
+    if (!av || !av->getDouble(angle))
       ev.log().warning(
           "Problem converting rotate(a=" + (av ? av->toEchoString() : "undef") + ") parameter",
           inst.loc);
-  }
-  if (av && av->isVector()) {
-    double r[3] = {0, 0, 0};
-    for (size_t i = 0; i < 3 && i < av->vec().size(); ++i) {
-      double d;
-      if (av->vec()[i].getDouble(d)) r[i] = d;
-    }
-    m = multiply(rotationZ(r[2]), multiply(rotationY(r[1]), rotationX(r[0])));
-  } else {
-    double angle = 0;
-    if (av) av->getDouble(angle);
     double axis[3] = {0, 0, 1};
     const Value* vv = a.get("v");
-    if (vv && numbers(*vv, 3, axis)) {
+    if (vv && (allNumbers(*vv, 3) || allNumbers(*vv, 2))) {
+      axis[2] = 0;
+      for (size_t i = 0; i < vv->vec().size(); ++i) vv->vec()[i].getDouble(axis[i]);
       double len = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-      if (len > 0) {
-        for (double& x : axis) x /= len;
-      } else {
-        axis[0] = 0, axis[1] = 0, axis[2] = 1;
-      }
+      // A zero axis is no rotation at all.
+      if (!(len > 0)) return withChildren(matrixNode(m), ev, inst, ctx);
+      for (double& x : axis) x /= len;
+    } else if (vv && !vv->isUndef()) {
+      ev.log().warning("Problem converting rotate(..., v=" + vv->toEchoString() + ") parameter",
+                       inst.loc);
     }
     double c = cos_degrees(angle), s = sin_degrees(angle), t = 1 - c;
     double x = axis[0], y = axis[1], z = axis[2];
@@ -468,21 +552,16 @@ NodePtr scale(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
               const ContextPtr& ctx) {
   Args a(ev, inst, args, {"v"}, {});
   double s[3] = {1, 1, 1};
-  {
-    const Value* v = a.get("v");
-    double d;
-    if (!v || !(v->getDouble(d) || allNumbers(*v, 3) || allNumbers(*v, 2)))
-      ev.log().warning("Unable to convert scale(" + (v ? v->toEchoString() : "undef") +
-                           ") parameter to a number, a vec3 or vec2 of numbers or a number",
-                       inst.loc);
-  }
-  if (const Value* v = a.get("v")) {
-    double d;
-    if (v->getDouble(d))
-      s[0] = s[1] = s[2] = d;
-    else if (v->isVector())
-      for (size_t i = 0; i < 3 && i < v->vec().size(); ++i)
-        if (v->vec()[i].getDouble(d)) s[i] = d;
+  const Value* v = a.get("v");
+  double d;
+  if (v && v->getDouble(d)) {
+    s[0] = s[1] = s[2] = d;
+  } else if (v && (allNumbers(*v, 3) || allNumbers(*v, 2))) {
+    for (size_t i = 0; i < v->vec().size(); ++i) v->vec()[i].getDouble(s[i]);
+  } else {
+    ev.log().warning("Unable to convert scale(" + (v ? v->toEchoString() : "undef") +
+                         ") parameter to a number, a vec3 or vec2 of numbers or a number",
+                     inst.loc);
   }
   Matrix m = identity();
   for (int i = 0; i < 3; ++i) m[i][i] = s[i];
@@ -492,28 +571,23 @@ NodePtr scale(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
 NodePtr mirror(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                const ContextPtr& ctx) {
   Args a(ev, inst, args, {"v"}, {});
-  double v[3] = {0, 0, 0};
-  {
-    const Value* x = a.get("v");
-    if (!x || (!allNumbers(*x, 3) && !allNumbers(*x, 2)))
-      ev.log().warning("Unable to convert mirror(" + (x ? x->toEchoString() : "undef") +
-                           ") parameter to a vec3 or vec2 of numbers",
-                       inst.loc);
-  }
+  // Without a usable vector openscad mirrors in x.
+  double v[3] = {1, 0, 0};
   const Value* mv = a.get("v");
   if (mv && (allNumbers(*mv, 3) || allNumbers(*mv, 2))) {
+    v[0] = 0;
     for (size_t i = 0; i < mv->vec().size(); ++i) mv->vec()[i].getDouble(v[i]);
   } else {
-    v[0] = 1;  // openscad's default plane, also after the warning
+    ev.log().warning("Unable to convert mirror(" + (mv ? mv->toEchoString() : "undef") +
+                         ") parameter to a vec3 or vec2 of numbers",
+                     inst.loc);
   }
   Matrix m = identity();
   double len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-  if (len2 > 0) {
-    double len = std::sqrt(len2);
-    double n[3] = {v[0] / len, v[1] / len, v[2] / len};
+  // I - 2 v v^T / |v|^2, without a square root: mirror([1, 1, 0]) has exact zeros.
+  if (len2 > 0)
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) m[i][j] = (i == j ? 1.0 : 0.0) - 2 * n[i] * n[j];
-  }
+      for (int j = 0; j < 3; ++j) m[i][j] = (i == j ? 1.0 : 0.0) - 2 * v[i] * v[j] / len2;
   return withChildren(matrixNode(m), ev, inst, ctx);
 }
 
@@ -521,16 +595,24 @@ NodePtr multmatrix(Evaluator& ev, const ast::ModuleInstantiation& inst, const Ar
                    const ContextPtr& ctx) {
   Args a(ev, inst, args, {"m"}, {});
   Matrix m = identity();
-  if (const Value* v = a.get("m")) {
-    if (v->isVector())
-      for (size_t i = 0; i < 4 && i < v->vec().size(); ++i) {
-        const Value& row = v->vec()[i];
-        if (!row.isVector()) continue;
-        for (size_t j = 0; j < 4 && j < row.vec().size(); ++j) {
-          double d;
-          if (row.vec()[j].getDouble(d)) m[i][j] = d;
-        }
-      }
+  // Up to 4 rows of up to 4 numbers each fill the identity's top left; anything else (a fifth
+  // row or column, a non-number) leaves the identity. The result is divided by its bottom
+  // right element, as a projective matrix.
+  if (const Value* v = a.get("m"); v && v->isVector() && v->vec().size() <= 4) {
+    Matrix r = identity();
+    bool ok = true;
+    for (size_t i = 0; ok && i < v->vec().size(); ++i) {
+      const Value& row = v->vec()[i];
+      ok = row.isVector() && row.vec().size() <= 4;
+      for (size_t j = 0; ok && j < row.vec().size(); ++j) ok = row.vec()[j].getDouble(r[i][j]);
+    }
+    if (ok) {
+      double w = r[3][3];
+      if (w != 1)
+        for (auto& row : r)
+          for (double& x : row) x /= w;
+      m = r;
+    }
   }
   return withChildren(matrixNode(m), ev, inst, ctx);
 }
@@ -538,15 +620,11 @@ NodePtr multmatrix(Evaluator& ev, const ast::ModuleInstantiation& inst, const Ar
 NodePtr resize(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                const ContextPtr& ctx) {
   Args a(ev, inst, args, {"newsize", "auto", "convexity"}, {});
+  // newsize is read only from a vector (an element that is no number counts 0), auto from a
+  // bool or a vector of bools.
   double s[3] = {0, 0, 0};
-  if (const Value* v = a.get("newsize")) {
-    double d;
-    if (v->getDouble(d))
-      s[0] = s[1] = s[2] = d;
-    else if (v->isVector())
-      for (size_t i = 0; i < 3 && i < v->vec().size(); ++i)
-        if (v->vec()[i].getDouble(d)) s[i] = d;
-  }
+  if (const Value* v = a.get("newsize"); v && v->isVector())
+    for (size_t i = 0; i < 3 && i < v->vec().size(); ++i) v->vec()[i].getDouble(s[i]);
   double au[3] = {0, 0, 0};
   if (const Value* v = a.get("auto")) {
     if (v->isBool())
@@ -568,11 +646,17 @@ NodePtr offset(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
                const ContextPtr& ctx) {
   Args a(ev, inst, args, {"r"}, {"delta", "chamfer"});
   auto n = node("offset");
-  if (a.has("r") || !a.has("delta")) {
-    n->params.emplace_back("r", Param::makeNumber(a.number("r", 1)));
+  // A numeric r wins, then a numeric delta; otherwise r = 1.
+  double r, delta;
+  const Value* rv = a.get("r");
+  const Value* dv = a.get("delta");
+  if (rv && rv->getDouble(r)) {
+    n->params.emplace_back("r", Param::makeNumber(r));
+  } else if (dv && dv->getDouble(delta)) {
+    n->params.emplace_back("delta", Param::makeNumber(delta));
+    n->params.emplace_back("chamfer", Param::makeBool(a.flag("chamfer")));
   } else {
-    n->params.emplace_back("delta", Param::makeNumber(a.number("delta", 1)));
-    n->params.emplace_back("chamfer", Param::makeBool(a.boolean("chamfer", false)));
+    n->params.emplace_back("r", Param::makeNumber(1));
   }
   addFragments(ev, *n);
   return withChildren(n, ev, inst, ctx);
@@ -611,38 +695,83 @@ constexpr char kRender[] = "render";
 
 NodePtr linearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                       const ContextPtr& ctx) {
-  Args a(ev, inst, args, {"height"},
-         {"file", "layer", "origin", "scale", "center", "twist", "slices", "convexity"});
+  Args a(ev, inst, args,
+         {"file", "layer", "height", "origin", "scale", "center", "twist", "slices"},
+         {"convexity"});
   auto n = node("linear_extrude");
-  if (const Value* f = a.get("file")) n->params.emplace_back("file", toParam(*f));
-  n->params.emplace_back("height", Param::makeNumber(a.number("height", 100)));
+  // The deprecated file form: a non-empty file name; the children are ignored.
+  const Value* fv = a.get("file");
+  bool fromFile = fv && fv->isString() && !fv->str().empty();
+  if (fromFile) {
+    deprecateFileReading(ev, "linear_extrude");
+    const Value* layer = a.get("layer");
+    n->params.emplace_back("file", Param::makeString(fv->str()));
+    n->params.emplace_back("layer",
+                           Param::makeString(layer && layer->isString() ? layer->str() : ""));
+    double o[2] = {0, 0};
+    if (const Value* v = a.get("origin")) numbers(*v, 2, o);
+    n->params.emplace_back("origin", vec({o[0], o[1]}));
+    n->params.emplace_back("timestamp", Param::makeNumber(fileTimestamp(ev, inst.loc, fv->str())));
+  }
+  // height: the named (or third positional) one, else a first positional number, else 100;
+  // never below 0.
+  double height = 100;
+  if (const Value* h = a.get("height"); !(h && h->getDouble(height))) {
+    height = 100;
+    if (!args.empty() && args[0].name.empty()) args[0].value.getDouble(height);
+  }
+  n->params.emplace_back("height", Param::makeNumber(std::max(height, 0.0)));
   n->params.emplace_back("center", Param::makeBool(a.flag("center")));
-  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
-  double twist = a.number("twist", 0);
+  n->params.emplace_back("convexity", Param::makeNumber(extrudeConvexity(a.get("convexity"), 1)));
+  double twist = 0;
+  if (const Value* t = a.get("twist")) t->getDouble(twist);
   if (twist != 0) n->params.emplace_back("twist", Param::makeNumber(twist));
-  if (a.has("slices") || twist != 0)
-    if (a.has("slices")) n->params.emplace_back("slices", Param::makeNumber(a.number("slices", 1)));
+  // slices print (as a whole number, instead of the fragment variables) when at least 1.
+  double slices = 0;
+  if (const Value* sv = a.get("slices")) sv->getDouble(slices);
+  bool haveSlices = slices >= 1 && slices <= 2147483647.0;
+  if (haveSlices) n->params.emplace_back("slices", Param::makeNumber(std::trunc(slices)));
+  // scale: a number or a vec2 of numbers, each at least 0.
   double s[2] = {1, 1};
   if (const Value* v = a.get("scale")) {
     double d;
     if (v->getDouble(d))
       s[0] = s[1] = d;
-    else
+    else if (allNumbers(*v, 2))
       numbers(*v, 2, s);
   }
-  n->params.emplace_back("scale", vec({s[0], s[1]}));
-  // With an explicit slice count openscad prints no fragment variables.
-  if (!a.has("slices")) addFragments(ev, *n);
+  n->params.emplace_back("scale", vec({std::max(s[0], 0.0), std::max(s[1], 0.0)}));
+  if (!haveSlices) addFragments(ev, *n);
+  if (fromFile) return n;
   return withChildren(n, ev, inst, ctx);
 }
 
 NodePtr rotateExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                       const ContextPtr& ctx) {
-  Args a(ev, inst, args, {"angle"}, {"file", "layer", "origin", "scale", "convexity"});
+  Args a(ev, inst, args, {"file", "layer", "origin", "scale"}, {"angle", "convexity"});
   auto n = node("rotate_extrude");
-  n->params.emplace_back("angle", Param::makeNumber(a.number("angle", 360)));
-  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 2)));
+  // The deprecated file form: any file value that prints non-empty; the children are ignored.
+  std::string file = fileArgument(a.get("file"));
+  bool fromFile = !file.empty();
+  if (fromFile) {
+    deprecateFileReading(ev, "rotate_extrude");
+    const Value* layer = a.get("layer");
+    n->params.emplace_back("file", Param::makeString(file));
+    n->params.emplace_back("layer",
+                           Param::makeString(layer && layer->isString() ? layer->str() : ""));
+    double o[2] = {0, 0};
+    if (const Value* v = a.get("origin")) numbers(*v, 2, o);
+    n->params.emplace_back("origin", vec({o[0], o[1]}));
+    n->params.emplace_back("scale", Param::makeNumber(a.number("scale", 1)));
+    n->params.emplace_back("timestamp", Param::makeNumber(fileTimestamp(ev, inst.loc, file)));
+  }
+  // angle: a number in (-360, 360]; anything else is a full turn.
+  double angle = a.number("angle", 360);
+  if (!(angle > -360 && angle <= 360)) angle = 360;
+  n->params.emplace_back("angle", Param::makeNumber(angle));
+  n->params.emplace_back("convexity", Param::makeNumber(extrudeConvexity(a.get("convexity"), 2)));
   addFragments(ev, *n);
+  if (fromFile) return n;
   return withChildren(n, ev, inst, ctx);
 }
 
@@ -668,7 +797,7 @@ NodePtr projection(Evaluator& ev, const ast::ModuleInstantiation& inst, const Ar
                    const ContextPtr& ctx) {
   Args a(ev, inst, args, {"cut"}, {"convexity"});
   auto n = node("projection");
-  n->params.emplace_back("cut", Param::makeBool(a.boolean("cut", false)));
+  n->params.emplace_back("cut", Param::makeBool(a.flag("cut")));
   n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 0)));
   return withChildren(n, ev, inst, ctx);
 }
@@ -854,9 +983,19 @@ NodePtr color(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
   double rgba[4] = {-1, -1, -1, 1};
   if (const Value* c = a.get("c")) {
     if (c->isVector()) {
+      // Up to four components over an opaque white; an element that is no number counts 0.
+      for (double& x : rgba) x = 1;
       for (size_t i = 0; i < 4 && i < c->vec().size(); ++i) {
-        double d;
-        if (c->vec()[i].getDouble(d)) rgba[i] = d;
+        double d = 0;
+        if (!c->vec()[i].getDouble(d)) d = 0;
+        rgba[i] = d;
+        if (d < 0 || d > 1) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "%.1f", d);
+          ev.log().warning(std::string("color() expects numbers between 0.0 and 1.0. Value of ") +
+                               buf + " is out of range",
+                           inst.loc);
+        }
       }
     } else if (c->isString()) {
       std::string name;
@@ -874,49 +1013,63 @@ NodePtr color(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
       }
     }
   }
-  if (a.has("alpha")) rgba[3] = a.number("alpha", 1);
+  if (const Value* al = a.get("alpha")) al->getDouble(rgba[3]);
   auto n = node("color");
   n->params.emplace_back("", vec({rgba[0], rgba[1], rgba[2], rgba[3]}));
   return withChildren(n, ev, inst, ctx);
+}
+
+// openscad warns at every further `!` instantiation after the first one it met (the same
+// instantiation again, in a loop, is not a further one). Only builtin instantiations are seen
+// here; a `!` on a user module call is set by the evaluator and not counted.
+template <BuiltinModule F>
+NodePtr checkRoot(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
+                  const ContextPtr& ctx) {
+  if (inst.isRoot) {
+    bool first = ev.log().firstTime("root modifier");
+    bool again = !ev.log().firstTime("root modifier at " + std::to_string(uintptr_t(&inst)));
+    if (!first && !again) ev.log().warning("More than one Root Modifier (!)", inst.loc);
+  }
+  return F(ev, inst, args, ctx);
 }
 
 }  // namespace
 
 BuiltinModule findBuiltinModule(const std::string& name) {
   static const std::map<std::string, BuiltinModule> modules = {
-      {"cube", cube},
-      {"sphere", sphere},
-      {"cylinder", cylinder},
-      {"polyhedron", polyhedron},
-      {"square", square},
-      {"circle", circle},
-      {"polygon", polygon},
-      {"text", text},
-      {"import", import},
-      {"import_stl", importStl},
-      {"import_off", importOff},
-      {"import_dxf", importDxf},
-      {"surface", surface},
-      {"translate", translate},
-      {"rotate", rotate},
-      {"scale", scale},
-      {"mirror", mirror},
-      {"multmatrix", multmatrix},
-      {"resize", resize},
-      {"color", color},
-      {"offset", offset},
-      {"union", plain<kUnion>},
-      {"difference", plain<kDifference>},
-      {"intersection", plain<kIntersection>},
-      {"hull", checked<kHull>},
-      {"group", plain<kGroup>},
-      {"minkowski", withConvexity<kMinkowski, 0>},
-      {"render", withConvexity<kRender, 1>},
-      {"linear_extrude", linearExtrude},
-      {"rotate_extrude", rotateExtrude},
-      {"dxf_linear_extrude", dxfLinearExtrude},
-      {"dxf_rotate_extrude", dxfRotateExtrude},
-      {"projection", projection},
+      {"cube", checkRoot<cube>},
+      {"sphere", checkRoot<sphere>},
+      {"cylinder", checkRoot<cylinder>},
+      {"polyhedron", checkRoot<polyhedron>},
+      {"square", checkRoot<square>},
+      {"circle", checkRoot<circle>},
+      {"polygon", checkRoot<polygon>},
+      {"text", checkRoot<text>},
+      {"import", checkRoot<import>},
+      {"import_stl", checkRoot<importStl>},
+      {"import_off", checkRoot<importOff>},
+      {"import_dxf", checkRoot<importDxf>},
+      {"surface", checkRoot<surface>},
+      {"translate", checkRoot<translate>},
+      {"rotate", checkRoot<rotate>},
+      {"scale", checkRoot<scale>},
+      {"mirror", checkRoot<mirror>},
+      {"multmatrix", checkRoot<multmatrix>},
+      {"resize", checkRoot<resize>},
+      {"color", checkRoot<color>},
+      {"offset", checkRoot<offset>},
+      {"union", checkRoot<plain<kUnion>>},
+      {"difference", checkRoot<plain<kDifference>>},
+      {"intersection", checkRoot<plain<kIntersection>>},
+      {"hull", checkRoot<checked<kHull>>},
+      {"group", checkRoot<plain<kGroup>>},
+      {"minkowski", checkRoot<withConvexity<kMinkowski, 0>>},
+      {"render", checkRoot<withConvexity<kRender, 1>>},
+      {"linear_extrude", checkRoot<linearExtrude>},
+      {"rotate_extrude", checkRoot<rotateExtrude>},
+      {"dxf_linear_extrude", checkRoot<dxfLinearExtrude>},
+      {"dxf_rotate_extrude", checkRoot<dxfRotateExtrude>},
+      {"projection", checkRoot<projection>},
   };
   auto it = modules.find(name);
   return it == modules.end() ? nullptr : it->second;

@@ -1,6 +1,7 @@
 // dumpCsg: the node tree as openscad 2021.01's `.csg` export prints it.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "interpreter/interpreter.h"
@@ -10,8 +11,8 @@ namespace scad {
 
 namespace {
 
-// The .csg dump prints numbers as a C++ stream does (6 significant digits, "1e+09"), not
-// with the echo formatting.
+// The .csg dump prints the numbers a module computed as a C++ stream does (6 significant
+// digits, "1e+06"), not with the echo formatting.
 void appendDumpNumber(std::string& out, double d) {
   if (std::isnan(d)) {
     out += "nan";
@@ -26,7 +27,15 @@ void appendDumpNumber(std::string& out, double d) {
   out += buf;
 }
 
-void appendParam(std::string& out, const Param& p, bool compact) {
+// How a parameter's values print. By default strings are quoted with escapes and numbers
+// print as a stream prints them. text()'s strings print as they are between quotes; polygon
+// and polyhedron point and face lists, which openscad keeps as the values given, print like
+// that and with numbers in the echo format ("1e-7"). resize prints its vectors without spaces.
+struct Style {
+  bool rawStrings = false, echoNumbers = false, compact = false;
+};
+
+void appendParam(std::string& out, const Param& p, const Style& style) {
   switch (p.kind) {
     case Param::Kind::Undef:
       out += "undef";
@@ -35,38 +44,79 @@ void appendParam(std::string& out, const Param& p, bool compact) {
       out += p.boolean ? "true" : "false";
       break;
     case Param::Kind::Number:
-      appendDumpNumber(out, p.number);
+      if (style.echoNumbers)
+        appendNumber(out, p.number);
+      else
+        appendDumpNumber(out, p.number);
       break;
     case Param::Kind::String:
-      appendQuotedString(out, p.text);
+      if (style.rawStrings) {
+        out += '"';
+        out += p.text;
+        out += '"';
+      } else {
+        appendQuotedString(out, p.text);
+      }
       break;
     case Param::Kind::List:
       out += '[';
       for (size_t i = 0; i < p.list.size(); ++i) {
-        if (i) out += compact ? "," : ", ";
-        appendParam(out, p.list[i], compact);
+        if (i) out += style.compact ? "," : ", ";
+        appendParam(out, p.list[i], style);
       }
       out += ']';
       break;
   }
 }
 
-void dumpNode(std::string& out, const Node& n, int depth) {
+bool readsFile(const std::string& name) {
+  return name == "import" || name == "surface" || name == "linear_extrude" ||
+         name == "rotate_extrude";
+}
+
+// openscad prints an imported file's name relative to the main file's folder. Node locations
+// name their file relative to that folder already, so a relative name is joined to the folder
+// of the calling file and normalized ("./a" and "lib/../a" print "a").
+// (An absolute name prints as given; openscad would print it relative to the main folder.)
+std::string dumpFileName(const Node& n, const std::string& file) {
+  namespace fs = std::filesystem;
+  if (file.empty() || fs::path(file).is_absolute()) return file;
+  fs::path p = (fs::path(n.loc.fileName()).parent_path() / file).lexically_normal();
+  std::string s = p.string();
+  return s.empty() ? "." : s;
+}
+
+// `root`: the node a `!` modifier selected, printed without its own modifier characters.
+void dumpNode(std::string& out, const Node& n, int depth, bool root = false) {
+  // openscad writes the modifier characters before the indentation.
+  if (!root) {
+    if (n.isBackground) out += '%';
+    if (n.isHighlight) out += '#';
+  }
   out.append(size_t(depth), '\t');
-  if (n.isRoot) out += '!';
-  if (n.isBackground) out += '%';
-  if (n.isHighlight) out += '#';
   out += n.name;
   out += '(';
-  // openscad prints resize's vectors without spaces.
-  bool compact = n.name == "resize";
+  bool givenLists = n.name == "polygon" || n.name == "polyhedron";
   for (size_t i = 0; i < n.params.size(); ++i) {
     if (i) out += ", ";
-    if (!n.params[i].first.empty()) {
-      out += n.params[i].first;
+    const std::string& key = n.params[i].first;
+    const Param& value = n.params[i].second;
+    if (!key.empty()) {
+      out += key;
       out += " = ";
     }
-    appendParam(out, n.params[i].second, compact && n.params[i].first != "convexity");
+    if (key == "timestamp" && value.kind == Param::Kind::Number) {
+      // A file's mtime in seconds, printed whole.
+      out += std::to_string((long long)value.number);
+    } else if (key == "file" && value.kind == Param::Kind::String && readsFile(n.name)) {
+      appendQuotedString(out, dumpFileName(n, value.text));
+    } else {
+      Style style;
+      style.compact = n.name == "resize";
+      style.rawStrings = n.name == "text" || (givenLists && key != "convexity");
+      style.echoNumbers = givenLists && key != "convexity";
+      appendParam(out, value, style);
+    }
   }
   out += ')';
   if (n.children.empty()) {
@@ -92,7 +142,7 @@ std::string dumpCsg(const Node& root) {
   std::string out;
   for (const auto& c : root.children)
     if (const Node* r = findRootModifier(*c)) {
-      dumpNode(out, *r, 0);
+      dumpNode(out, *r, 0, true);
       return out + "\n";
     }
   // openscad ends the export with an empty line (an empty tree is just that line).

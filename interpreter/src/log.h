@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 
 #include "interpreter/interpreter.h"
@@ -27,6 +28,7 @@ class Log {
 
   /// The folder of the main .scad file; locations in files under it print relative to it.
   void setMainDirectory(std::string dir) { mainDir_ = std::move(dir); }
+  const std::string& mainDirectory() const { return mainDir_; }
   /// Locations in the file `path` print relative to `dir` instead of the main folder. openscad
   /// prints locations in a `use`d library (and files it includes) relative to that library's
   /// own folder.
@@ -38,6 +40,9 @@ class Log {
   /// " in file NAME, line N" for a location (empty for a location without a file).
   std::string locationSuffix(const ast::Location& loc) const;
 
+  /// True the first time it is called with `key` (messages openscad prints once per run).
+  bool firstTime(const std::string& key) { return onceKeys_.insert(key).second; }
+
   int warningCount() const { return warnings_; }
   int errorCount() const { return errors_; }
 
@@ -45,6 +50,7 @@ class Log {
   Sink sink_;
   std::string mainDir_;
   std::map<std::string, std::string> fileDirs_;
+  std::set<std::string> onceKeys_;
   int warnings_ = 0, errors_ = 0;
 };
 

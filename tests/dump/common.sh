@@ -18,6 +18,16 @@ dump_here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)
 
 DUMP_MTIME=1600000000
 
+# dump_program PATH: PATH made absolute when it names a file by a relative path (the programs
+# run inside the copy's folder); a bare command name is left to PATH.
+dump_program() {
+  case "$1" in
+    /*) printf '%s\n' "$1" ;;
+    */*) printf '%s/%s\n' "$(cd "$(dirname "$1")" && pwd -P)" "$(basename "$1")" ;;
+    *) printf '%s\n' "$1" ;;
+  esac
+}
+
 dump_run() {
   local prog=$1 kind=$2 file=${3##*/} out=$4 corpus=${5:-$dump_here} rc=0 d
   d="$out/src"

@@ -5,9 +5,9 @@
 #   run_golden.sh SCADFORM X.scad [CORPUS_DIR]   (CORPUS_DIR: default this folder)
 set -uo pipefail
 [ $# -ge 2 ] || { echo "usage: run_golden.sh SCADFORM FILE.scad [CORPUS_DIR]" >&2; exit 2; }
-scadform=$1
 here=$(cd "$(dirname "$0")" && pwd -P)
 . "$here/common.sh"
+scadform=$(dump_program "$1")
 corpus=$(cd "${3:-$here}" && pwd -P)
 f=${2##*/}
 base=${f%.scad}

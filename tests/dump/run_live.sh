@@ -8,6 +8,8 @@ set -uo pipefail
 [ $# -ge 1 ] || { echo "usage: run_live.sh SCADFORM [JOBS]" >&2; exit 2; }
 command -v openscad >/dev/null || { echo "openscad not on PATH: skipping"; exit 77; }
 here=$(cd "$(dirname "$0")" && pwd -P)
+. "$here/common.sh"
+scadform=$(dump_program "$1")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -33,7 +35,7 @@ export -f one
 mkdir -p "$tmp/verdict" "$tmp/log"
 cd "$here" || exit 2
 printf '%s\0' *.scad |
-  xargs -0 -P "${2:-2}" -I{} bash -c 'one "$1" "$2" "$3" "$4"' _ {} "$tmp" "$1" "$here"
+  xargs -0 -P "${2:-2}" -I{} bash -c 'one "$1" "$2" "$3" "$4"' _ {} "$tmp" "$scadform" "$here"
 
 total=0 stale=0 differ=0
 for f in *.scad; do
