@@ -218,29 +218,39 @@ class ActiveSetFactor {
 
 namespace {
 
-// The scale of g = A x + c for a relative residual: ||A||_inf max(||x||_inf, 1) + ||c||_inf bounds
-// the terms that form g and so the rounding error of any computed g (a scale from ||A x|| would
-// ask for more than floating point gives where A x cancels, as it does for smooth weights).
-double gradientScale(const SpMat& A, const Eigen::VectorXd& c, const Eigen::VectorXd& x) {
+// The scale of g_i = (A x + c)_i for a relative residual, per row:
+//   s_i = sum_j |A_ij| * max(||x||_inf, 1) + |c_i|,
+// which bounds the terms that form g_i and so the rounding error of any computed g_i. A single
+// scale for all rows (||A||_inf) lets a row of small entries carry a gradient that is wrong by
+// orders of magnitude (and a multiplier of the wrong sign) unnoticed when a few rows (sliver
+// tets) have huge entries; per row, the residual is what a Jacobi-scaled problem would show.
+Eigen::VectorXd rowAbsSums(const SpMat& A) {
   Eigen::VectorXd rowsum = Eigen::VectorXd::Zero(A.rows());
   for (int k = 0; k < A.outerSize(); ++k)
     for (SpMat::InnerIterator it(A, k); it; ++it) rowsum(it.row()) += std::abs(it.value());
-  const double anorm = rowsum.size() ? rowsum.maxCoeff() : 0.0;
-  const double xn = x.size() ? x.lpNorm<Eigen::Infinity>() : 0.0;
-  const double cn = c.size() ? c.lpNorm<Eigen::Infinity>() : 0.0;
-  const double s = anorm * std::max(xn, 1.0) + cn;
-  return s > 0.0 ? s : 1.0;
+  return rowsum;
 }
 
-double residualWithGradient(const Eigen::VectorXd& g, double gscale, const Eigen::VectorXd& lo,
-                            const Eigen::VectorXd& hi, const Eigen::VectorXd& x) {
+void rowScales(const Eigen::VectorXd& rowAbs, const Eigen::VectorXd& c, const Eigen::VectorXd& x,
+               Eigen::VectorXd& s) {
+  const double xn = std::max(x.size() ? x.lpNorm<Eigen::Infinity>() : 0.0, 1.0);
+  s.resize(rowAbs.size());
+  for (Eigen::Index i = 0; i < s.size(); ++i) {
+    const double v = rowAbs(i) * xn + std::abs(c(i));
+    s(i) = v > 0.0 ? v : 1.0;
+  }
+}
+
+double residualWithGradient(const Eigen::VectorXd& g, const Eigen::VectorXd& scale,
+                            const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                            const Eigen::VectorXd& x) {
   double r = 0.0;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const double l = lo(i), h = hi(i), xi = x(i);
     const double viol =
         std::max({0.0, l - xi, xi - h}) /
         std::max({1.0, std::abs(l) * std::isfinite(l), std::abs(h) * std::isfinite(h)});
-    const double step = std::min(std::max(xi - g(i) / gscale, l), h);
+    const double step = std::min(std::max(xi - g(i) / scale(i), l), h);
     r = std::max({r, viol, std::abs(xi - step)});
   }
   return r;
@@ -251,7 +261,9 @@ double residualWithGradient(const Eigen::VectorXd& g, double gscale, const Eigen
 double kktResidual(const SpMat& A, const Eigen::VectorXd& c, const Eigen::VectorXd& lo,
                    const Eigen::VectorXd& hi, const Eigen::VectorXd& x) {
   const Eigen::VectorXd g = A * x + c;
-  return residualWithGradient(g, gradientScale(A, c, x), lo, hi, x);
+  Eigen::VectorXd scale;
+  rowScales(rowAbsSums(A), c, x, scale);
+  return residualWithGradient(g, scale, lo, hi, x);
 }
 
 // ---------------- BoxQPSolver ----------------
@@ -297,8 +309,8 @@ struct BoxQPSolver::Impl {
   Eigen::VectorXd lowValues;  // A's lower-triangle values
   Eigen::VectorXd diag;
   std::vector<Eigen::Index> diagPos;  // position of (j, j) in work's value array
-  double anorm = 0.0;
-  SparseCholesky chol;  // interior point steps
+  Eigen::VectorXd rowAbs, rowAbsP;    // sum_j |A_ij|, in A's and in the permuted numbering
+  SparseCholesky chol;                // interior point steps
   bool analyzed = false;
   BoxQPShared::Impl& sh;
   const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>& perm;
@@ -308,6 +320,7 @@ struct BoxQPSolver::Impl {
   int copyLimit = 0;    // at most this many active: start from the shared factor
   double tBuild = 0, tUpdate = 0;
   double addFraction = 0.7;  // BoxQPOptions::addFraction of the current solve
+  double settle = 1e-2;      // changes below settle * tolerance are not made (see pdas)
 
   explicit Impl(BoxQPShared& shared)
       : A(shared.impl_->A), sh(*shared.impl_), perm(sh.perm), Ap(sh.Ap), factor(Ap) {
@@ -326,10 +339,8 @@ struct BoxQPSolver::Impl {
           diagPos[j] = p;
           diag(j) = work.valuePtr()[p];
         }
-    Eigen::VectorXd rowsum = Eigen::VectorXd::Zero(n);
-    for (int k = 0; k < A.outerSize(); ++k)
-      for (SpMat::InnerIterator it(A, k); it; ++it) rowsum(it.row()) += std::abs(it.value());
-    anorm = n ? rowsum.maxCoeff() : 0.0;
+    rowAbs = rowAbsSums(A);
+    rowAbsP = perm * rowAbs;
   }
 
   bool ensureAnalyzed() {
@@ -337,10 +348,11 @@ struct BoxQPSolver::Impl {
     return analyzed;
   }
 
-  double gscale(const Eigen::VectorXd& c, const Eigen::VectorXd& x) const {
-    const double s = anorm * std::max(x.size() ? x.lpNorm<Eigen::Infinity>() : 0.0, 1.0) +
-                     (c.size() ? c.lpNorm<Eigen::Infinity>() : 0.0);
-    return s > 0.0 ? s : 1.0;
+  /// Per-row gradient scales (see rowScales) in A's numbering.
+  Eigen::VectorXd scales(const Eigen::VectorXd& c, const Eigen::VectorXd& x) const {
+    Eigen::VectorXd sc;
+    rowScales(rowAbs, c, x, sc);
+    return sc;
   }
 
   bool factorDiagonal(const Eigen::VectorXd& d) {
@@ -365,7 +377,7 @@ struct BoxQPSolver::Impl {
         if (sp[i]) h = (h ^ (std::size_t(i) * 2 + (sp[i] > 0))) * 1099511628211ull;
       return h;
     };
-    Eigen::VectorXd xs(n), r(n), g(n), xp(n);
+    Eigen::VectorXd xs(n), r(n), g(n), xp(n), sc(n);
     std::vector<int> toActive, toFree;
     bool fresh = true;  // factor must be built from sp
     int rc = 0;
@@ -416,18 +428,23 @@ struct BoxQPSolver::Impl {
         if (sp[i]) xp(i) = xs(i);
       g.noalias() = Ap * xp;
       g += cp;
-      const double gs = gscale(c, xp);
+      rowScales(rowAbsP, cp, xp, sc);
       // thresholds at the rounding level of g and x (not at the tolerance: a multiplier that is
       // small but of the wrong sign still means a wrong active set, and on an ill-conditioned
       // Q that can move x far more than the residual shows)
       (void)tol;
-      const double epsg = 1e-13 * gs;
+      // Thresholds: a hundredth of the tolerance, per row (g relative to sc(i), x relative to
+      // its bound). Below it a change would not move the KKT residual, only chase rounding:
+      // far from the handle the weight is 0 with a zero multiplier (degenerate), and there a
+      // free variable's computed value is +-rounding, which would otherwise be added and
+      // released a few at a time for dozens of steps.
+      const double epsg = settle * tol;  // times sc(i)
       // damped additions: only variables violating by at least addFraction of the largest
       // violation join an active set (all of them once the violations are tiny)
       double maxViol = 0.0;
       for (Eigen::Index i = 0; i < n; ++i)
         if (sp[i] == 0) maxViol = std::max({maxViol, lop(i) - xp(i), xp(i) - hip(i)});
-      const double epsx = std::max(1e-13, addFraction * maxViol);
+      const double epsx = std::max(settle * tol, addFraction * maxViol);
       toActive.clear();
       toFree.clear();
       bool switched = false;
@@ -438,9 +455,9 @@ struct BoxQPSolver::Impl {
             s = -1;
           else if (xp(i) > hip(i) + epsx * std::max(1.0, std::abs(hip(i))))
             s = 1;
-        } else if (s < 0 && g(i) < -epsg) {
+        } else if (s < 0 && g(i) < -epsg * sc(i)) {
           s = 0;
-        } else if (s > 0 && g(i) > epsg) {
+        } else if (s > 0 && g(i) > epsg * sc(i)) {
           s = 0;
         }
         if (s == sp[i]) continue;
@@ -479,7 +496,8 @@ struct BoxQPSolver::Impl {
       tUpdate += std::chrono::duration<double>(std::chrono::steady_clock::now() - tu).count();
       if (!okUpdate) fresh = true;
     }
-    x = perm.inverse() * xp;
+    // free variables within settle * tol outside the box go onto it
+    x = perm.inverse() * Eigen::VectorXd(xp.cwiseMax(lop).cwiseMin(hip));
     for (Eigen::Index i = 0; i < n; ++i) state[i] = sp[perm.indices()(i)];
     if (std::getenv("SCADFORM_QP_TRACE"))
       std::fprintf(stderr, "pdas: build %.3fs, updates %.3fs\n", tBuild, tUpdate);
@@ -507,28 +525,44 @@ struct BoxQPSolver::Impl {
       if (hasU(i)) x(i) = std::min(x(i), h - margin);
     }
     Eigen::VectorXd g = A * x + c;
-    const double gs0 = gscale(c, x);
+    const Eigen::VectorXd sc0 = scales(c, x);
     zl = Eigen::VectorXd::Zero(n);
     zu = Eigen::VectorXd::Zero(n);
     for (Eigen::Index i = 0; i < n; ++i) {
-      if (hasL(i)) zl(i) = std::max(g(i), 0.0) + 1e-2 * gs0;
-      if (hasU(i)) zu(i) = std::max(-g(i), 0.0) + 1e-2 * gs0;
+      if (hasL(i)) zl(i) = std::max(g(i), 0.0) + 1e-2 * sc0(i);
+      if (hasU(i)) zu(i) = std::max(-g(i), 0.0) + 1e-2 * sc0(i);
     }
     if (m == 0) m = 1;
     Eigen::VectorXd sl(n), su(n), d(n), rhs(n), dx(n), dzl(n), dzu(n);
+    Eigen::VectorXd bx = x, bzl = zl, bzu = zu;  // the iterate with the smallest KKT residual
+    double bestKkt = std::numeric_limits<double>::infinity();
     for (;;) {
       g.noalias() = A * x;
       g += c;
       double mu = 0.0;
+      const Eigen::VectorXd sc = scales(c, x);
+      const Eigen::VectorXd rd = g - zl + zu;
+      double cmax = 0.0, stat = 0.0;  // worst row, relative to its scale
       for (Eigen::Index i = 0; i < n; ++i) {
         sl(i) = hasL(i) ? x(i) - lo(i) : 1.0;
         su(i) = hasU(i) ? hi(i) - x(i) : 1.0;
-        mu += (hasL(i) ? sl(i) * zl(i) : 0.0) + (hasU(i) ? su(i) * zu(i) : 0.0);
+        const double ci = (hasL(i) ? sl(i) * zl(i) : 0.0) + (hasU(i) ? su(i) * zu(i) : 0.0);
+        mu += ci;
+        cmax = std::max(cmax, ci / sc(i));
+        stat = std::max(stat, std::abs(rd(i)) / sc(i));
       }
       mu /= m;
-      const double gs = gscale(c, x);
-      const Eigen::VectorXd rd = g - zl + zu;
-      if (mu / gs < 1e-3 * tol && rd.lpNorm<Eigen::Infinity>() / gs < 1e-3 * tol) return true;
+      // done when the iterate itself satisfies the KKT test (with margin), or when the
+      // barrier is spent (then the active-set polish finishes)
+      const double kkt = residualWithGradient(g, sc, lo, hi, x);
+      if (kkt < bestKkt) {
+        bestKkt = kkt;
+        bx = x;
+        bzl = zl;
+        bzu = zu;
+      }
+      if (kkt <= settle * tol) return true;
+      if (cmax < 1e-6 * settle * tol && stat < 1e-6 * settle * tol) return true;
       if (steps >= maxSteps) {
         why = "interior point ran out of steps";
         return true;  // the caller polishes and checks the residual anyway
@@ -536,9 +570,13 @@ struct BoxQPSolver::Impl {
       ++steps;
       for (Eigen::Index i = 0; i < n; ++i)
         d(i) = (hasL(i) ? zl(i) / sl(i) : 0.0) + (hasU(i) ? zu(i) / su(i) : 0.0);
-      if (!factorDiagonal(d)) {
-        why = "interior point factorization failed";
-        return false;
+      if (!d.allFinite() || !factorDiagonal(d)) {
+        // the barrier is exhausted in floating point (a slack rounded to zero): the best
+        // iterate so far goes to the polish
+        x = bx;
+        zl = bzl;
+        zu = bzu;
+        return true;
       }
       auto direction = [&](const Eigen::VectorXd& cl, const Eigen::VectorXd& cu) {
         // complementarity targets: sl*zl -> cl, su*zu -> cu
@@ -587,9 +625,11 @@ struct BoxQPSolver::Impl {
       x += a * dx;
       zl += a * dzl;
       zu += a * dzu;
-      if (!x.allFinite()) {
-        why = "interior point diverged";
-        return false;
+      if (!x.allFinite() || !zl.allFinite() || !zu.allFinite()) {
+        x = bx;
+        zl = bzl;
+        zu = bzu;
+        return true;
       }
     }
   }
@@ -638,7 +678,11 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
     state[i] = x(i) < lo(i) - cut ? -1 : x(i) > hi(i) + cut ? 1 : 0;
   std::string why;
   const int pdasBudget = std::max(1, opt.maxIterations / 2);
-  int rc = s.pdas(c, lo, hi, state, x, pdasBudget, res.pdasIterations, opt.tolerance, why);
+  int rc = 0;
+  if (opt.interiorPointFirst)
+    why = "interior point requested";
+  else
+    rc = s.pdas(c, lo, hi, state, x, pdasBudget, res.pdasIterations, opt.tolerance, why);
   if (rc == 1) {
     const double r = kktResidual(s.A, c, lo, hi, x);
     if (r <= opt.tolerance) return finish("primal-dual active set converged");
@@ -651,15 +695,20 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
   const int ipmBudget = std::max(1, opt.maxIterations - res.pdasIterations);
   if (!s.ipm(c, lo, hi, x, zl, zu, ipmBudget, res.ipmIterations, opt.tolerance, why))
     return finish(pdasWhy + "; " + why);
+  if (kktResidual(s.A, c, lo, hi, x) <= opt.tolerance)
+    return finish(pdasWhy + "; interior point converged");
   const Eigen::VectorXd xip = x;
-  const double gs = s.gscale(c, x);
+  const Eigen::VectorXd sc = s.scales(c, x);
   for (Eigen::Index i = 0; i < n; ++i) {
     state[i] = 0;
-    if (std::isfinite(lo(i)) && (x(i) - lo(i)) * gs < zl(i)) state[i] = -1;
-    if (std::isfinite(hi(i)) && (hi(i) - x(i)) * gs < zu(i)) state[i] = 1;
+    // at a bound when the multiplier dominates the distance
+    if (std::isfinite(lo(i)) && (x(i) - lo(i)) * sc(i) < zl(i)) state[i] = -1;
+    if (std::isfinite(hi(i)) && (hi(i) - x(i)) * sc(i) < zu(i)) state[i] = 1;
   }
   int polish = 0;
-  rc = s.pdas(c, lo, hi, state, x, 20, polish, opt.tolerance, why);
+  s.addFraction = 0.0;  // near the solution: plain PDAS
+  rc = s.pdas(c, lo, hi, state, x, 50, polish, opt.tolerance, why);
+  s.addFraction = opt.addFraction;
   res.pdasIterations += polish;
   if (rc == 1 && kktResidual(s.A, c, lo, hi, x) <= opt.tolerance)
     return finish(pdasWhy + "; interior point + active-set polish converged");

@@ -19,6 +19,9 @@ struct BoxQPOptions {
   /// step), adding is not, so adding cautiously avoids building a far too large active set that
   /// must then be released ring by ring. Measured on spot: 0 -> 0.7 halves the work.
   double addFraction = 0.7;
+  /// Skip the active-set phase: interior point from the start, then the active-set polish.
+  /// A second, independent path to the same minimizer (tests and benchmarks compare them).
+  bool interiorPointFirst = false;
   bool verbose = false;
 };
 

@@ -7,10 +7,14 @@
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <sstream>
 
@@ -125,6 +129,9 @@ std::vector<int> classifyPoints(const TriSurface& S, const Eigen::MatrixXd& P) {
   return side;
 }
 
+static double kShapeWeight =
+    std::getenv("SCADFORM_LT_SHAPE") ? std::atof(std::getenv("SCADFORM_LT_SHAPE")) : 0.5;
+
 bool simplifySurface(const TriSurface& S, int maxFaces, TriSurface& out, std::string& error) {
   if (maxFaces < 4) {
     error = "cannot simplify to fewer than 4 triangles";
@@ -135,7 +142,15 @@ bool simplifySurface(const TriSurface& S, int maxFaces, TriSurface& out, std::st
     if (!toMesh(S, m, error)) return false;
     // A closed mesh has E = 3F/2: stopping below 3*maxFaces/2 edges leaves fewer than maxFaces.
     SMS::Count_stop_predicate<Mesh> stop(size_t(maxFaces) * 3 / 2);
-    SMS::edge_collapse(m, stop);
+    // Lindstrom-Turk with a shape term: the default (volume and boundary only) leaves needle
+    // and cap triangles (angles down to 0.2 degrees on bunny), whose sliver tets give the
+    // cotangent Laplacian entries in the thousands and the bilaplacian a conditioning that
+    // makes bounded biharmonic weights numerically non-unique. No collapse may flip a normal.
+    const SMS::internal::LindstromTurk_params lt(0.5, 0.5, kShapeWeight);
+    SMS::edge_collapse(m, stop,
+                       CGAL::parameters::get_cost(SMS::LindstromTurk_cost<Mesh>(lt))
+                           .get_placement(SMS::LindstromTurk_placement<Mesh>(lt))
+                           .filter(SMS::Bounded_normal_change_filter<>()));
     m.collect_garbage();
     out = fromMesh(m);
     if (out.F.rows() > maxFaces) {

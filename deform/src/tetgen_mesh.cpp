@@ -280,19 +280,44 @@ double surfaceDistance(const TriSurface& S, const Eigen::Vector3d& p) {
   return d;
 }
 
-// Make p a vertex of the surface: split the triangle it lies on into three, or, when it lies
-// on an edge, both triangles of that edge into two. Orientation is kept. Returns its index.
+// Make p a vertex of the surface and return its index. Where p falls relative to its nearest
+// triangle decides how, so that no tiny edge or needle triangle appears (those become sliver
+// tets with huge cotangent weights, and the bilaplacian of such a mesh is numerically
+// indefinite): closer than a third of the triangle's shortest edge to a corner that no other
+// handle uses, that corner moves to p; closer than a fifth of it to an edge, both triangles of
+// that edge are split in two; otherwise the triangle is split in three. Orientation is kept.
+// `pinned` marks vertices that must not move (handles placed before); it grows with V.
 int splitSurfaceAt(std::vector<Eigen::Vector3d>& V, std::vector<std::array<int, 3>>& F,
-                   const Eigen::Vector3d& p) {
+                   std::vector<char>& pinned, const Eigen::Vector3d& p) {
   Eigen::Vector3d bary;
   double d;
   int f = nearestFace(V, F, p, bary, d);
+  const std::array<int, 3> t = F[f];
+  const Eigen::Vector3d q = bary(0) * V[t[0]] + bary(1) * V[t[1]] + bary(2) * V[t[2]];
+  double h = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 3; ++c) h = std::min(h, (V[t[c]] - V[t[(c + 1) % 3]]).norm());
+  pinned.resize(V.size(), 0);
+  int corner = -1;
+  for (int c = 0; c < 3; ++c)
+    if (!pinned[t[c]] && (q - V[t[c]]).norm() < h / 3.0 &&
+        (corner < 0 || (q - V[t[c]]).norm() < (q - V[t[corner]]).norm()))
+      corner = c;
+  if (corner >= 0) {
+    V[t[corner]] = p;
+    pinned[t[corner]] = 1;
+    return t[corner];
+  }
+  // distance from q to the edge opposite each corner
+  int small = -1;
+  double best = h / 5.0;
+  for (int c = 0; c < 3; ++c) {
+    const Eigen::Vector3d &a = V[t[(c + 1) % 3]], &b = V[t[(c + 2) % 3]];
+    const double de = (q - a).cross(b - a).norm() / std::max((b - a).norm(), 1e-300);
+    if (de < best) best = de, small = c;
+  }
   const int k = int(V.size());
   V.push_back(p);
-  const std::array<int, 3> t = F[f];
-  int small = -1;
-  for (int c = 0; c < 3; ++c)
-    if (bary(c) < 1e-9) small = c;
+  pinned.push_back(1);
   if (small < 0) {
     F[f] = {t[0], t[1], k};
     F.push_back({t[1], t[2], k});
@@ -401,7 +426,9 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
         if ((surfV[v] - cand[i]).norm() <= same) candVertex[i] = v;
       if (candVertex[i] >= 0) continue;
       double d = surfaceDistance(S, cand[i]);
-      if (side[i] > 0 && d > onSurface) continue;  // interior point
+      // interior point; one much closer to the surface than its edges are long joins the
+      // surface instead (an interior vertex that close would make flat, sliver tets)
+      if (side[i] > 0 && d > std::max(onSurface, 0.2 * meanEdge)) continue;
       double dOriginal = simplified ? surfaceDistance(original, cand[i]) : d;
       if (sideOriginal[i] < 0 && dOriginal > onSurface) {
         error = owner[i] + " lies outside the solid (distance " + std::to_string(dOriginal) +
@@ -416,11 +443,14 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
       kind[i] = 0;  // on (or, after simplification, just outside) the surface
     }
   }
+  std::vector<char> pinned(surfV.size(), 0);
+  for (size_t i = 0; i < cand.size(); ++i)
+    if (candVertex[i] >= 0) pinned[candVertex[i]] = 1;
   for (size_t i = 0; i < cand.size(); ++i) {
     if (candVertex[i] >= 0 || kind[i] != 0) continue;
     for (size_t j = 0; j < i; ++j)
       if (kind[j] == 0 && (cand[j] - cand[i]).norm() <= same) candVertex[i] = candVertex[j];
-    if (candVertex[i] < 0) candVertex[i] = splitSurfaceAt(surfV, surfF, cand[i]);
+    if (candVertex[i] < 0) candVertex[i] = splitSurfaceAt(surfV, surfF, pinned, cand[i]);
   }
   const int nSurf = int(surfV.size());
   std::vector<Eigen::Vector3d> extra;
@@ -433,16 +463,22 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
       candVertex[i] = nSurf + int(extra.size()) - 1;
     }
   }
-  if (nSurf > n) {
+  int movedCorners = 0;
+  for (int v = 0; v < n; ++v) movedCorners += surfV[v] != Eigen::Vector3d(S.V.row(v).transpose());
+  if (nSurf > n || movedCorners > 0) {
     S.V.resize(nSurf, 3);
     for (int v = 0; v < nSurf; ++v) S.V.row(v) = surfV[v].transpose();
     S.F.resize(surfF.size(), 3);
     for (size_t f = 0; f < surfF.size(); ++f)
       for (int c = 0; c < 3; ++c) S.F(f, c) = surfF[f][c];
-    notes.push_back(std::to_string(nSurf - n) +
-                    " handle point(s) on the surface inserted into its triangles");
+    if (nSurf > n)
+      notes.push_back(std::to_string(nSurf - n) +
+                      " handle point(s) on the surface inserted into its triangles");
+    if (movedCorners > 0)
+      notes.push_back(std::to_string(movedCorners) +
+                      " surface vertex(es) moved onto nearby handle points");
   }
-  if (nSurf > n && !checkNoSelfIntersection(S, error)) {
+  if ((nSurf > n || movedCorners > 0) && !checkNoSelfIntersection(S, error)) {
     error = "after inserting handle points into the surface: " + error;
     return false;
   }

@@ -164,8 +164,8 @@ struct InputSpec {
 struct LoadedInput {
   TetMesh mesh;
   HandleVertices handles;
-  bool handlesInserted = false;  ///< true on the TetGen route (distance is then 0)
-  int surfaceVertexCount = 0;    ///< TetGen route: rows of the input surface
+  bool handlesInserted = false;    ///< true on the TetGen route (distance is then 0)
+  int surfaceVertexCount = 0;      ///< TetGen route: rows of the input surface
   std::vector<std::string> notes;  ///< for stderr (simplified, snapped handles, ...)
   double seconds = 0;              ///< time spent loading and meshing
   /// On failure: true when the input could not be read or the command line was inconsistent
@@ -179,8 +179,7 @@ struct LoadedInput {
 /// scadform::loadDeformInput (cli/deform_input.h), which renders it and then calls this.
 bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error);
 
-
-// ===== Operators, weights, LBS, handle/pose/weight files (section owned by the weights engineer) =====
+// ===== Operators, weights, LBS, handle/pose/weight files (the weights engineer's section) =====
 
 // --- Operators (deform/src/cotangent_laplacian.cpp, mass_matrix.cpp) ---
 // Sign convention (as libigl): L is negative semidefinite, L_ij >= 0 off the diagonal for
@@ -194,7 +193,7 @@ bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error)
 /// @param[in] Ele  #Ele by 4 (tets) or by 3 (triangles) zero-based vertex indices
 /// @return #V by #V symmetric sparse matrix (empty 0x0 when Ele has another column count)
 Eigen::SparseMatrix<double> cotangentLaplacian(const Eigen::MatrixXd& V,
-                                                const Eigen::MatrixXi& Ele);
+                                               const Eigen::MatrixXi& Ele);
 
 /// Lumped barycentric mass: M_ii = sum over elements containing i of |element| / (3 or 4).
 /// @return #V by #V diagonal sparse matrix; its entries sum to the mesh volume (area).
@@ -222,8 +221,7 @@ struct Handles {
 /// `rows 2 values...`). Returns false with a message naming the file (and the problem) on bad
 /// input: short, non-numeric, non-integer or out-of-range indices, a wrong column count.
 bool readHandles(const std::string& path, Handles& H, std::string& error);
-bool parseHandles(const std::string& text, const std::string& name, Handles& H,
-                   std::string& error);
+bool parseHandles(const std::string& text, const std::string& name, Handles& H, std::string& error);
 
 /// How handles become constraints on mesh vertices.
 struct HandleRule {
@@ -252,27 +250,27 @@ struct HandleConstraints {
 /// @return false with a message naming the handle when a handle is off the mesh, two handles claim
 /// the same vertex, there are cage edges, or there are no handles at all.
 bool handleConstraints(const Eigen::MatrixXd& V, const Handles& H, const HandleRule& rule,
-                        HandleConstraints& out, std::string& error);
+                       HandleConstraints& out, std::string& error);
 
 // --- Weights (deform/src/weights.cpp, bbw.cpp, qp_solver.cpp) ---
 
 /// Nearest handle: W(i, j) = 1 for the handle closest to V(i) (point or segment distance).
 /// @return #V by #handles, rows sum to 1; constrained vertices get their own handle.
 Eigen::MatrixXd nearestWeights(const Eigen::MatrixXd& V, const Handles& H,
-                                const HandleConstraints& hc);
+                               const HandleConstraints& hc);
 
 /// Linear (inverse distance): w_j(p) = 1 / dist(p, H_j) (the homework's eq. 2), exactly delta on
 /// constrained vertices, rows normalized unless normalize is false.
 Eigen::MatrixXd linearWeights(const Eigen::MatrixXd& V, const Handles& H,
-                               const HandleConstraints& hc, bool normalize = true);
+                              const HandleConstraints& hc, bool normalize = true);
 
 /// Outcome of a solve; never "ok" unless the KKT test passed.
 struct SolveReport {
   bool ok = false;
-  std::string message;          ///< what failed, or which algorithm converged how
-  int iterations = 0;           ///< total over handles (factorizations after the first)
-  int max_iterations = 0;       ///< largest per handle
-  double kkt_residual = 0.0;    ///< largest relative KKT residual over handles
+  std::string message;        ///< what failed, or which algorithm converged how
+  int iterations = 0;         ///< total over handles (factorizations after the first)
+  int max_iterations = 0;     ///< largest per handle
+  double kkt_residual = 0.0;  ///< largest relative KKT residual over handles
   double seconds = 0.0;
   std::vector<int> handle_iterations;
   std::vector<double> handle_residuals;
@@ -283,10 +281,13 @@ struct BBWOptions {
   bool normalize = true;    ///< rows sum to 1 afterwards (false: question 3.2)
   double tolerance = 1e-8;  ///< relative KKT tolerance
   int max_iterations = 200;
-  int threads = 0;          ///< 0: std::thread::hardware_concurrency()
+  int threads = 0;  ///< 0: std::thread::hardware_concurrency()
   /// Active-set damping of the QP solver (qp_solver.h, BoxQPOptions::addFraction); 0 is plain
   /// primal-dual active set. Any value gives the same solution, at a different cost.
   double add_fraction = 0.7;
+  /// true: solve each handle by the interior point method followed by an active-set polish
+  /// instead of the active-set method (an independent path to the same minimizer).
+  bool interior_point = false;
 };
 
 /// Bounded biharmonic weights: for each handle j, minimize 1/2 w' Q w with w(b) = bc(:, j) and
@@ -294,7 +295,7 @@ struct BBWOptions {
 /// @param[in] V  #V by 3, @param[in] T  #T by 4 tets (or #F by 3 triangles)
 /// @param[out] W  #V by #handles
 bool bbwWeights(const Eigen::MatrixXd& V, const Eigen::MatrixXi& T, const HandleConstraints& hc,
-                 const BBWOptions& opt, Eigen::MatrixXd& W, SolveReport& report);
+                const BBWOptions& opt, Eigen::MatrixXd& W, SolveReport& report);
 
 /// Divides each row by its sum (rows summing to ~0 are left unchanged).
 void normalizeRows(Eigen::MatrixXd& W);
@@ -323,7 +324,7 @@ Eigen::MatrixXd applyPose(const Eigen::MatrixXd& A, const Pose& pose);
 /// false with file and line in the message, or when the handle count is not `handles`.
 bool readPose(const std::string& path, int handles, Pose& pose, std::string& error);
 bool parsePose(const std::string& text, const std::string& name, int handles, Pose& pose,
-                std::string& error);
+               std::string& error);
 
 // --- Weight files (deform/src/weights_io.cpp) ---
 
@@ -332,13 +333,13 @@ enum class WeightFormat { Lbs, Dmat, Plain };
 /// Writes W (#V by #handles) via a temporary file and a rename: `lbs` the LBS matrix (needs V),
 /// `dmat` libigl's text dmat ("cols rows" then column-major values), `plain` one row per vertex.
 bool writeWeights(const std::string& path, const Eigen::MatrixXd& V, const Eigen::MatrixXd& W,
-                   WeightFormat format, std::string& error);
+                  WeightFormat format, std::string& error);
 
 /// Reads weights written by writeWeights (format detected: a dmat header line of two integers,
 /// otherwise a whitespace table; a table with 4*h columns whose every fourth block matches V is
 /// taken as an LBS matrix). expect_rows/expect_handles < 0 skip the checks.
 bool readWeights(const std::string& path, const Eigen::MatrixXd& V, int expect_handles,
-                  Eigen::MatrixXd& W, std::string& error);
+                 Eigen::MatrixXd& W, std::string& error);
 
 /// Reads a whitespace-separated numeric table (any column count, all rows equal), used for
 /// reference LBS matrices. Returns false with file and line on bad input.
