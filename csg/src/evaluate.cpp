@@ -11,6 +11,7 @@
 #include "hull_minkowski.h"
 #include "mesh_io.h"
 #include "tessellate.h"
+#include "twod.h"
 
 namespace csg {
 
@@ -24,6 +25,10 @@ class Evaluator {
   std::string baseDirectory;
   bool failed = false;  // an ERROR that makes the render fail (exit 1)
   std::string error;
+  /// How often each subtree (by key) occurs in the whole tree; filled by render().
+  std::unordered_map<std::string, int> useCount;
+  /// Memo of pure3D().
+  std::unordered_map<const scad::Node*, bool> pure;
 
   const std::string& key(const scad::Node& n);
 };
@@ -128,18 +133,212 @@ Geometry fromSolid(Evaluator& ev, SolidPtr s) {
 
 }  // namespace
 
-Geometry unionAll(Evaluator& ev, const std::vector<Geometry>& input) {
-  std::vector<Geometry> parts;
-  for (const auto& g : input) {
-    if (g.is3D()) parts.push_back(g);
+namespace {
+
+/// One operand of an n-ary union: a geometry and the transforms still to be applied to it,
+/// outermost first (so the last one is applied first). Transforms are applied one by one (as
+/// openscad applies each multmatrix in turn), so points that coincide after the inner ones still
+/// coincide after the outer ones.
+struct Part {
+  Geometry g;
+  std::vector<Mat4> chain;
+};
+
+bool isTranslation(const Mat4& m) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (m[i][j] != (i == j ? 1.0 : 0.0)) return false;
+    }
   }
+  return true;
+}
+
+PolyMesh transformMesh(const PolyMesh& in, const Mat4& m) {
+  PolyMesh out;
+  out.convex = in.convex;
+  bool flip = determinant3(m) < 0;
+  out.faces.reserve(in.faces.size());
+  for (const auto& f : in.faces) {
+    std::vector<Vec3> poly;
+    poly.reserve(f.size());
+    for (const auto& p : f) poly.push_back(csg::apply(m, p));
+    if (flip) std::reverse(poly.begin(), poly.end());
+    out.faces.push_back(std::move(poly));
+  }
+  return out;
+}
+
+/// World bounds of a part: the box corners through each transform in turn (a conservative
+/// box), widened by a relative 1e-9 so rounding never makes touching parts look disjoint.
+BBox3 partBox(Evaluator& ev, const Part& p) {
+  BBox3 b = bboxOf(ev, p.g);
+  if (b.empty) return b;
+  for (auto it = p.chain.rbegin(); it != p.chain.rend(); ++it) {
+    const Mat4& m = *it;
+    BBox3 t;
+    for (int c = 0; c < 8; ++c) {
+      Vec3 q{(c & 1) ? b.max[0] : b.min[0], (c & 2) ? b.max[1] : b.min[1],
+             (c & 4) ? b.max[2] : b.min[2]};
+      t.add(csg::apply(m, q));
+    }
+    b = t;
+  }
+  for (int k = 0; k < 3; ++k) {
+    double slack = 1e-9 * (std::fabs(b.min[k]) + std::fabs(b.max[k]) + 1);
+    b.min[k] -= slack;
+    b.max[k] += slack;
+  }
+  return b;
+}
+
+/// The part with its transforms applied: meshes in doubles, exact solids exactly.
+Geometry materialize(Evaluator& ev, const Part& p) {
+  if (p.chain.empty() || p.g.isEmpty()) return p.g;
+  if (p.g.kind == Geometry::Kind::Mesh3D) {
+    PolyMesh m = *p.g.mesh;
+    for (auto it = p.chain.rbegin(); it != p.chain.rend(); ++it) m = transformMesh(m, *it);
+    return Geometry::of(std::move(m));
+  }
+  Geometry g = p.g;
+  for (auto it = p.chain.rbegin(); it != p.chain.rend(); ++it) {
+    const Mat4& t = *it;
+    if (g.kind != Geometry::Kind::Solid3D) {
+      g = Geometry::of(transformMesh(*g.mesh, t));
+      continue;
+    }
+    if (determinant3(t) == 0) {
+      g = Geometry::of(PolyMesh{});
+      continue;
+    }
+    g = fromSolid(ev, ev.backend->transform(g.solid, t));
+    if (g.isEmpty()) return g;
+  }
+  return g;
+}
+
+/// Splits `items` (indices into `geos`) into groups that need no exact operation among
+/// themselves: polygon soups whose (widened) boxes are pairwise disjoint are concatenated into
+/// one soup, which is exactly their union; exact solids stay alone. Greedy, largest first.
+std::vector<Geometry> disjointGroups(Evaluator& ev, const std::vector<Geometry>& geos,
+                                     const std::vector<BBox3>& boxes, std::vector<size_t> items) {
+  std::stable_sort(items.begin(), items.end(), [&](size_t a, size_t b) {
+    return facetsOf(ev, geos[a]) > facetsOf(ev, geos[b]);
+  });
+  std::vector<std::vector<size_t>> groups;
+  std::vector<Geometry> out;
+  for (size_t i : items) {
+    if (geos[i].kind != Geometry::Kind::Mesh3D) {
+      out.push_back(geos[i]);
+      continue;
+    }
+    bool placed = false;
+    for (auto& grp : groups) {
+      bool clash = false;
+      for (size_t j : grp) {
+        if (boxes[i].overlaps(boxes[j])) {
+          clash = true;
+          break;
+        }
+      }
+      if (!clash) {
+        grp.push_back(i);
+        placed = true;
+        break;
+      }
+    }
+    if (!placed) groups.push_back({i});
+  }
+  for (const auto& grp : groups) {
+    if (grp.size() == 1) {
+      out.push_back(geos[grp[0]]);
+      continue;
+    }
+    PolyMesh cat;
+    for (size_t j : grp) {
+      const auto& f = geos[j].mesh->faces;
+      cat.faces.insert(cat.faces.end(), f.begin(), f.end());
+    }
+    out.push_back(Geometry::of(std::move(cat)));
+  }
+  return out;
+}
+
+/// Exact union of geometries whose boxes overlap (a connected cluster): disjoint soups are
+/// first concatenated (disjointGroups), the groups then go through the backend smallest
+/// first, as OpenSCAD 2021.01 orders its unions.
+Geometry unionCluster(Evaluator& ev, const std::vector<Geometry>& geos,
+                      const std::vector<BBox3>& boxes, const std::vector<size_t>& items) {
+  if (items.size() == 1) return geos[items[0]];
+  std::vector<Geometry> groups = disjointGroups(ev, geos, boxes, items);
+  if (groups.size() == 1) return groups[0];
+  using Item = std::pair<size_t, SolidPtr>;
+  auto cmp = [](const Item& a, const Item& b) { return a.first > b.first; };
+  std::vector<Item> heap;
+  for (const auto& g : groups) {
+    SolidPtr s = solidOf(ev, g);
+    if (!s) {
+      ev.failed = true;
+      return Geometry::empty();
+    }
+    heap.emplace_back(facetsOf(ev, g), s);
+  }
+  std::make_heap(heap.begin(), heap.end(), cmp);
+  while (heap.size() > 1) {
+    std::pop_heap(heap.begin(), heap.end(), cmp);
+    Item a = heap.back();
+    heap.pop_back();
+    std::pop_heap(heap.begin(), heap.end(), cmp);
+    Item b = heap.back();
+    heap.pop_back();
+    SolidPtr u = ev.backend->apply(BoolOp::Union, a.second, b.second);
+    heap.emplace_back(ev.backend->facetCount(u), u);
+    std::push_heap(heap.begin(), heap.end(), cmp);
+  }
+  return fromSolid(ev, heap[0].second);
+}
+
+/// Triangles of a part in world coordinates, appended to `out` (the final result only: no
+/// boolean follows, so the transforms are applied to the exported doubles).
+void appendTriangles(Evaluator& ev, const Part& p, Mesh* out) {
+  Mesh m;
+  std::vector<Vec3> verts;
+  if (p.g.kind == Geometry::Kind::Mesh3D) {
+    polyMeshToMesh(*p.g.mesh, &m);
+  } else if (p.g.kind == Geometry::Kind::Solid3D) {
+    ev.backend->toTriangles(p.g.solid, &m.vertices, &m.triangles);
+  } else {
+    return;
+  }
+  bool flip = false;
+  for (auto it = p.chain.rbegin(); it != p.chain.rend(); ++it) {
+    const Mat4& t = *it;
+    for (auto& v : m.vertices) v = csg::apply(t, v);
+    if (determinant3(t) < 0) flip = !flip;
+  }
+  int base = static_cast<int>(out->vertices.size());
+  out->vertices.insert(out->vertices.end(), m.vertices.begin(), m.vertices.end());
+  for (auto t : m.triangles) {
+    if (flip) std::swap(t[1], t[2]);
+    out->triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+}
+
+/// The union of `input`. Parts are clustered by box overlap (touching counts): only parts
+/// inside a cluster need an exact union. With `final` set (the top level: nothing but export
+/// follows) each cluster's triangles go straight into `finalMesh`, transformed in doubles;
+/// otherwise clusters of soups are concatenated and exact ones joined pairwise.
+Geometry joinParts(Evaluator& ev, const std::vector<Part>& input, bool final, Mesh* finalMesh,
+                   bool* any) {
+  std::vector<Part> parts;
+  for (const auto& p : input) {
+    if (p.g.is3D()) parts.push_back(p);
+  }
+  if (any) *any = !parts.empty();
   if (parts.empty()) return Geometry::empty();
-  if (parts.size() == 1) return parts[0];
-  // Cluster by bounding-box overlap (touching counts as overlap): only parts inside a
-  // cluster need an exact union; clusters are disjoint and are concatenated.
+  if (parts.size() == 1 && !final) return materialize(ev, parts[0]);
   size_t n = parts.size();
   std::vector<BBox3> boxes(n);
-  for (size_t i = 0; i < n; ++i) boxes[i] = bboxOf(ev, parts[i]);
+  for (size_t i = 0; i < n; ++i) boxes[i] = partBox(ev, parts[i]);
   std::vector<size_t> parent(n);
   for (size_t i = 0; i < n; ++i) parent[i] = i;
   auto find = [&](size_t x) {
@@ -155,36 +354,27 @@ Geometry unionAll(Evaluator& ev, const std::vector<Geometry>& input) {
   for (size_t i = 0; i < n; ++i) clusters[find(i)].push_back(i);
   std::vector<Geometry> merged;
   for (auto& kv : clusters) {
-    if (kv.second.size() == 1) {
-      merged.push_back(parts[kv.second[0]]);
+    if (final && kv.second.size() == 1) {
+      appendTriangles(ev, parts[kv.second[0]], finalMesh);
       continue;
     }
-    // Smallest first, as OpenSCAD 2021.01: a priority queue on facet count.
-    using Item = std::pair<size_t, SolidPtr>;
-    auto cmp = [](const Item& a, const Item& b) { return a.first > b.first; };
-    std::vector<Item> heap;
+    std::vector<Geometry> geos;
+    std::vector<BBox3> gboxes;
+    std::vector<size_t> items;
     for (size_t i : kv.second) {
-      SolidPtr s = solidOf(ev, parts[i]);
-      if (!s) {
-        ev.failed = true;
-        return Geometry::empty();
-      }
-      heap.emplace_back(facetsOf(ev, parts[i]), s);
+      items.push_back(geos.size());
+      geos.push_back(materialize(ev, parts[i]));
+      gboxes.push_back(boxes[i]);
     }
-    std::make_heap(heap.begin(), heap.end(), cmp);
-    while (heap.size() > 1) {
-      std::pop_heap(heap.begin(), heap.end(), cmp);
-      Item a = heap.back();
-      heap.pop_back();
-      std::pop_heap(heap.begin(), heap.end(), cmp);
-      Item b = heap.back();
-      heap.pop_back();
-      SolidPtr u = ev.backend->apply(BoolOp::Union, a.second, b.second);
-      heap.emplace_back(ev.backend->facetCount(u), u);
-      std::push_heap(heap.begin(), heap.end(), cmp);
+    Geometry u = unionCluster(ev, geos, gboxes, items);
+    if (ev.failed) return Geometry::empty();
+    if (final) {
+      appendTriangles(ev, Part{u, {}}, finalMesh);
+    } else if (!u.isEmpty()) {
+      merged.push_back(u);
     }
-    merged.push_back(fromSolid(ev, heap[0].second));
   }
+  if (final || merged.empty()) return Geometry::empty();
   if (merged.size() == 1) return merged[0];
   bool allMeshes = std::all_of(merged.begin(), merged.end(),
                                [](const Geometry& g) { return g.kind == Geometry::Kind::Mesh3D; });
@@ -218,6 +408,14 @@ Geometry unionAll(Evaluator& ev, const std::vector<Geometry>& input) {
   return fromSolid(ev, level[0]);
 }
 
+}  // namespace
+
+Geometry unionAll(Evaluator& ev, const std::vector<Geometry>& input) {
+  std::vector<Part> parts;
+  for (const auto& g : input) parts.push_back(Part{g, {}});
+  return joinParts(ev, parts, false, nullptr, nullptr);
+}
+
 namespace {
 
 Geometry difference3D(Evaluator& ev, const std::vector<Geometry>& parts) {
@@ -234,7 +432,15 @@ Geometry difference3D(Evaluator& ev, const std::vector<Geometry>& parts) {
     ev.failed = true;
     return Geometry::empty();
   }
-  for (const auto& c : cutters) {
+  // A - B1 - B2 = A - (B1 u B2): cutters whose boxes are pairwise disjoint are subtracted in
+  // one step (their soups concatenated), so the minuend is rebuilt once per group.
+  std::vector<BBox3> boxes;
+  std::vector<size_t> items;
+  for (size_t i = 0; i < cutters.size(); ++i) {
+    items.push_back(i);
+    boxes.push_back(partBox(ev, Part{cutters[i], {}}));
+  }
+  for (const auto& c : disjointGroups(ev, cutters, boxes, items)) {
     SolidPtr s = solidOf(ev, c);
     if (!s) {
       ev.failed = true;
@@ -294,7 +500,7 @@ Geometry transform3D(Evaluator& ev, const Geometry& g, const Mat4& m) {
   for (const auto& f : g.mesh->faces) {
     std::vector<Vec3> poly;
     poly.reserve(f.size());
-    for (const auto& p : f) poly.push_back(apply(m, p));
+    for (const auto& p : f) poly.push_back(csg::apply(m, p));
     if (flip) std::reverse(poly.begin(), poly.end());
     out.faces.push_back(std::move(poly));
   }
@@ -332,14 +538,8 @@ std::vector<Geometry> sameDimension(Evaluator& ev, const scad::Node& node,
 }
 
 Geometry resize3D(Evaluator& ev, const scad::Node& node, const Geometry& g) {
-  BBox3 b;
-  if (g.is2D()) {
-    for (const auto& o : g.poly2->outlines) {
-      for (const auto& p : o.points) b.add({p[0], p[1], 0});
-    }
-  } else {
-    b = bboxOf(ev, g);
-  }
+  if (g.is2D()) return resize2D(node, g);  // the 2D half's rule (twod.h)
+  BBox3 b = bboxOf(ev, g);
   if (b.empty) return g;
   Vec3 newsize{0, 0, 0};
   bool autos[3] = {false, false, false};
@@ -377,7 +577,7 @@ Geometry resize3D(Evaluator& ev, const scad::Node& node, const Geometry& g) {
   }
   Mat4 m = identity4();
   for (int i = 0; i < 3; ++i) m[i][i] = scale[i];
-  return g.is2D() ? transform2D(g, m) : transform3D(ev, g, m);
+  return transform3D(ev, g, m);
 }
 
 Geometry import3D(Evaluator& ev, const scad::Node& node) {
@@ -412,6 +612,124 @@ Geometry import3D(Evaluator& ev, const scad::Node& node) {
   return Geometry::of(std::move(pm));
 }
 
+// ----- transforms pushed down to the primitives -------------------------------------
+//
+// Exact solids carry their coordinates as rationals; every exact rotation of a solid makes
+// them longer (products of 53-bit mantissas), and every later boolean pays for it in GCDs.
+// In a subtree made of 3D operations only, multmatrix transforms are therefore not applied
+// to the evaluated solid but pushed down to the primitives' double vertices (one matrix after
+// the other, as openscad transforms its polygon soups), and unions are flattened into one
+// n-ary union of parts. The exception keeps the subtree cache useful: a subtree that occurs
+// more than once under a pure translation is evaluated once and moved as a whole.
+
+bool unionLike(const std::string& name) {
+  return name == "group" || name == "union" || name == "color" || name == "render" ||
+         name == "root";
+}
+
+/// True when every node of the subtree is a 3D operation or primitive (so no child can be
+/// 2D and no mixing warning can arise) — the subtrees where transforms may be pushed down.
+bool pure3D(Evaluator& ev, const scad::Node& node) {
+  auto it = ev.pure.find(&node);
+  if (it != ev.pure.end()) return it->second;
+  bool ok;
+  const std::string& n = node.name;
+  if (node.isBackground || n == "cube" || n == "sphere" || n == "cylinder" || n == "polyhedron" ||
+      n == "linear_extrude" || n == "rotate_extrude") {
+    ok = true;
+  } else if (unionLike(n) || n == "multmatrix" || n == "difference" || n == "intersection" ||
+             n == "hull" || n == "minkowski" || n == "resize") {
+    ok = true;
+    for (const auto& c : node.children) {
+      if (c && !pure3D(ev, *c)) {
+        ok = false;
+        break;
+      }
+    }
+  } else {
+    ok = false;
+  }
+  ev.pure[&node] = ok;
+  return ok;
+}
+
+bool reused(Evaluator& ev, const scad::Node& node) {
+  auto it = ev.useCount.find(ev.key(node));
+  return it != ev.useCount.end() && it->second > 1;
+}
+
+/// A multmatrix whose matrix can be pushed down: well formed, finite, invertible.
+bool pushableMatrix(const scad::Node& node, Mat4* m) {
+  if (node.name != "multmatrix" || !matrixOf(node, m)) return false;
+  for (const auto& row : *m) {
+    for (double x : row) {
+      if (!std::isfinite(x)) return false;
+    }
+  }
+  return determinant3(*m) != 0;
+}
+
+Geometry evaluatePushed(Evaluator& ev, const scad::Node& node, const std::vector<Mat4>& chain);
+
+/// The parts whose union is `node` transformed by `chain` (a pure3D subtree).
+void collectParts(Evaluator& ev, const scad::Node& node, const std::vector<Mat4>& chain,
+                  std::vector<Part>* out) {
+  if (node.isBackground) return;
+  bool translation = std::all_of(chain.begin(), chain.end(), isTranslation);
+  if (translation && reused(ev, node)) {
+    out->push_back(Part{evaluateNode(ev, node), chain});
+    return;
+  }
+  if (unionLike(node.name)) {
+    for (const auto& c : node.children) {
+      if (c) collectParts(ev, *c, chain, out);
+    }
+    return;
+  }
+  Mat4 m;
+  if (pushableMatrix(node, &m)) {
+    std::vector<Mat4> inner = chain;
+    inner.push_back(m);
+    for (const auto& c : node.children) {
+      if (c) collectParts(ev, *c, inner, out);
+    }
+    return;
+  }
+  const std::string& n = node.name;
+  if (!chain.empty() && (n == "difference" || n == "intersection" || n == "hull")) {
+    out->push_back(Part{evaluatePushed(ev, node, chain), {}});
+    return;
+  }
+  out->push_back(Part{evaluateNode(ev, node), chain});
+}
+
+/// difference/intersection/hull of a pure3D subtree with `chain` applied to its operands
+/// (these operations commute with invertible affine maps).
+Geometry evaluatePushed(Evaluator& ev, const scad::Node& node, const std::vector<Mat4>& chain) {
+  std::vector<Geometry> kids;
+  for (const auto& c : node.children) {
+    if (!c) continue;
+    std::vector<Part> parts;
+    collectParts(ev, *c, chain, &parts);
+    kids.push_back(joinParts(ev, parts, false, nullptr, nullptr));
+    if (ev.failed) return Geometry::empty();
+  }
+  if (node.name == "difference") return difference3D(ev, kids);
+  if (node.name == "intersection") return intersection3D(ev, kids);
+  std::vector<Geometry> solids;
+  for (const auto& g : kids) {
+    if (g.is3D()) solids.push_back(g);
+  }
+  return hull3D(ev, solids);
+}
+
+void countUses(Evaluator& ev, const scad::Node& node) {
+  ++ev.useCount[ev.key(node)];
+  for (const auto& c : node.children) {
+    if (c) countUses(ev, *c);
+  }
+}
+
 Geometry evaluateUncached(Evaluator& ev, const scad::Node& node) {
   const std::string& name = node.name;
   bool failed = false;
@@ -433,6 +751,19 @@ Geometry evaluateUncached(Evaluator& ev, const scad::Node& node) {
   if (name == "import" || name == "import_stl" || name == "import_off") return import3D(ev, node);
   if (is2DNodeName(name)) return evaluate2D(ev, node);
 
+  // Unions and transforms of 3D-only subtrees: one flattened union with the transforms
+  // pushed down (see collectParts).
+  Mat4 pushed;
+  bool isMatrix = name == "multmatrix";
+  if ((unionLike(name) || (isMatrix && pushableMatrix(node, &pushed))) && pure3D(ev, node)) {
+    std::vector<Mat4> chain;
+    if (isMatrix) chain.push_back(pushed);
+    std::vector<Part> parts;
+    for (const auto& c : node.children) {
+      if (c) collectParts(ev, *c, chain, &parts);
+    }
+    return joinParts(ev, parts, false, nullptr, nullptr);
+  }
   std::vector<Geometry> kids = evaluateChildren(ev, node);
   int dim = 0;
   std::vector<Geometry> same = sameDimension(ev, node, kids, &dim);
@@ -528,6 +859,24 @@ RenderResult render(const scad::Node& root, const DiagnosticSink& sink,
     if (sink) sink(line);
   });
   ev.baseDirectory = options.baseDirectory;
+  countUses(ev, root);
+  if (!root.isBackground && pure3D(ev, root)) {
+    // A 3D-only tree: its top-level union is never an operand of another boolean, so
+    // disjoint clusters are exported side by side and their transforms done in doubles.
+    std::vector<Part> parts;
+    collectParts(ev, root, {}, &parts);
+    bool any = false;
+    joinParts(ev, parts, true, &r.mesh, &any);
+    if (ev.failed) {
+      r = RenderResult();
+      r.status = 1;
+      r.error = "geometry error";
+      return r;
+    }
+    r.dimension = any ? 3 : 0;
+    if (!any) r.mesh = Mesh();
+    return r;
+  }
   Geometry g = evaluateNode(ev, root);
   if (ev.failed) {
     r.status = 1;

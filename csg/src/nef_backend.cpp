@@ -1,9 +1,15 @@
 // The reference csg::Backend: exact booleans with CGAL::Nef_polyhedron_3 over Epeck.
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Projection_traits_3.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/boost/graph/convert_nef_polyhedron_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -33,6 +39,77 @@ double signedVolume(const std::vector<Vec3>& v, const std::vector<std::array<int
            a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   return vol / 6;
+}
+
+using DoublePoint = CGAL::Simple_cartesian<double>::Point_3;
+
+/// Constrained Delaunay triangulation (in doubles, projected along the facet normal) of one
+/// simple facet polygon, appended to `tris` with the polygon's orientation. False when the
+/// polygon is degenerate in doubles (the caller then uses CGAL's exact triangulation).
+bool triangulateFacet(const std::vector<DoublePoint>& pts, const std::vector<std::size_t>& pg,
+                      std::vector<std::vector<std::size_t>>* tris) {
+  using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using PT = CGAL::Projection_traits_3<EK>;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, PT>;
+  using Fbi = CGAL::Triangulation_face_base_with_info_2<int, PT>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<PT, Fbi>;
+  using TDS = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using CDT =
+      CGAL::Constrained_Delaunay_triangulation_2<PT, TDS, CGAL::No_constraint_intersection_tag>;
+  size_t m = pg.size();
+  EK::Vector_3 n(0, 0, 0);
+  for (size_t i = 0; i < m; ++i) {
+    const auto &a = pts[pg[i]], &b = pts[pg[(i + 1) % m]];
+    n = n + EK::Vector_3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+                         (a.x() - b.x()) * (a.y() + b.y()));
+  }
+  if (n == EK::Vector_3(0, 0, 0)) return false;
+  try {
+    CDT cdt{PT(n)};
+    std::vector<CDT::Vertex_handle> vh;
+    for (std::size_t k : pg) {
+      auto v = cdt.insert(EK::Point_3(pts[k].x(), pts[k].y(), pts[k].z()));
+      if (v->info() != 0 && v->info() != k + 1) return false;  // two corners on one point
+      v->info() = k + 1;
+      vh.push_back(v);
+    }
+    if (cdt.number_of_vertices() != m) return false;
+    for (size_t i = 0; i < m; ++i) cdt.insert_constraint(vh[i], vh[(i + 1) % m]);
+    if (cdt.number_of_vertices() != m) return false;
+    // Inside = odd number of constraint crossings from the infinite face.
+    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+    std::vector<std::pair<CDT::Face_handle, int>> stack{{cdt.infinite_face(), 0}};
+    while (!stack.empty()) {
+      auto [f, depth] = stack.back();
+      stack.pop_back();
+      if (f->info() != -1) continue;
+      f->info() = depth;
+      for (int i = 0; i < 3; ++i) {
+        auto g = f->neighbor(i);
+        if (g->info() == -1) stack.push_back({g, cdt.is_constrained({f, i}) ? depth + 1 : depth});
+      }
+    }
+    size_t before = tris->size();
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      if (f->info() % 2 == 0) continue;
+      std::vector<std::size_t> t{f->vertex(0)->info() - 1, f->vertex(1)->info() - 1,
+                                 f->vertex(2)->info() - 1};
+      // Keep the polygon's orientation (its Newell normal `n`).
+      const auto &p0 = pts[t[0]], &p1 = pts[t[1]], &p2 = pts[t[2]];
+      EK::Vector_3 tn =
+          CGAL::cross_product(EK::Vector_3(p1.x() - p0.x(), p1.y() - p0.y(), p1.z() - p0.z()),
+                              EK::Vector_3(p2.x() - p0.x(), p2.y() - p0.y(), p2.z() - p0.z()));
+      if (tn * n < 0) std::swap(t[1], t[2]);
+      tris->push_back(std::move(t));
+    }
+    if (tris->size() - before != m - 2) {
+      tris->resize(before);
+      return false;
+    }
+  } catch (...) {
+    return false;
+  }
+  return true;
 }
 
 class NefBackend : public Backend {
@@ -184,7 +261,29 @@ void nefToTriangles(const Nef& nef, std::vector<Vec3>* vertices,
     for (auto shell = vol->shells_begin(); shell != vol->shells_end(); ++shell) {
       std::vector<CGAL::Simple_cartesian<double>::Point_3> pts;
       std::vector<std::vector<std::size_t>> polys;
-      CGAL::nef_to_pm::collect_polygon_mesh_info(pts, polys, nef, shell, conv, true);
+      // Facets without holes come out whole and are triangulated here in doubles (the
+      // exported precision; CGAL's exact constrained triangulation cost a fifth of the
+      // render on curved models). Facets with holes, and big non-convex ones (the ear
+      // clipper is quadratic), go through CGAL's exact triangulation.
+      CGAL::nef_to_pm::collect_polygon_mesh_info(pts, polys, nef, shell, conv, false);
+      std::vector<std::vector<std::size_t>> tris;
+      bool exact = false;
+      for (const auto& pg : polys) {
+        if (pg.size() == 3) {
+          tris.push_back(pg);
+          continue;
+        }
+        if (!triangulateFacet(pts, pg, &tris)) {
+          exact = true;
+          break;
+        }
+      }
+      if (exact) {
+        pts.clear();
+        tris.clear();
+        CGAL::nef_to_pm::collect_polygon_mesh_info(pts, tris, nef, shell, conv, true);
+      }
+      polys.swap(tris);
       size_t first = triangles->size();
       std::vector<int> remap(pts.size());
       for (size_t i = 0; i < pts.size(); ++i) {
