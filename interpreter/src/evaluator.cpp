@@ -97,7 +97,9 @@ struct UnitsGuard {
 struct DynamicMark {
   std::vector<const Context*>& stack;
   size_t size;
-  ~DynamicMark() { stack.resize(size); }
+  ~DynamicMark() {
+    if (stack.size() != size) stack.resize(size);
+  }
 };
 
 }  // namespace
@@ -439,6 +441,85 @@ bool Evaluator::iterate(const Value& v, const ast::Location& loc, F&& f) {
   }
 }
 
+namespace {
+// Number-number binary operators (all but And/Or); false for an operator that is not one.
+inline bool numericBinary(ast::Op op, double x, double y, Value& out) {
+  switch (op) {
+    case ast::Op::Add:
+      out = Value(x + y);
+      return true;
+    case ast::Op::Subtract:
+      out = Value(x - y);
+      return true;
+    case ast::Op::Multiply:
+      out = Value(x * y);
+      return true;
+    case ast::Op::Less:
+      out = Value(x < y);
+      return true;
+    case ast::Op::LessEqual:
+      out = Value(x <= y);
+      return true;
+    case ast::Op::Greater:
+      out = Value(x > y);
+      return true;
+    case ast::Op::GreaterEqual:
+      out = Value(x >= y);
+      return true;
+    case ast::Op::Equal:
+      out = Value(x == y);
+      return true;
+    case ast::Op::NotEqual:
+      out = Value(x != y);
+      return true;
+    case ast::Op::Divide:
+      out = Value(x / y);
+      return true;
+    case ast::Op::Modulo:
+      out = Value(fastFmod(x, y));
+      return true;
+    default:
+      return false;
+  }
+}
+
+inline bool numericCompare(ast::Op op, double x, double y, bool& out) {
+  switch (op) {
+    case ast::Op::Less:
+      out = x < y;
+      return true;
+    case ast::Op::LessEqual:
+      out = x <= y;
+      return true;
+    case ast::Op::Greater:
+      out = x > y;
+      return true;
+    case ast::Op::GreaterEqual:
+      out = x >= y;
+      return true;
+    case ast::Op::Equal:
+      out = x == y;
+      return true;
+    case ast::Op::NotEqual:
+      out = x != y;
+      return true;
+    default:
+      return false;
+  }
+}
+}  // namespace
+
+bool Evaluator::evalCondition(const ast::Expr& e, const ContextPtr& c) {
+  if (e.kind == ast::ExprKind::Binary && leafOperands(e)) {
+    double x, y;
+    bool r;
+    if (leafNumber(*e.operands[0], c.get(), x) && leafNumber(*e.operands[1], c.get(), y) &&
+        numericCompare(e.op, x, y, r))
+      return r;
+  }
+  return eval(e, c).toBool();
+}
+
 Value Evaluator::evalNode(const ast::Expr& e, const ContextPtr& c) {
   struct Depth {
     int& d;
@@ -515,6 +596,13 @@ Value Evaluator::evalNode(const ast::Expr& e, const ContextPtr& c) {
         if (eval(*e.operands[0], c).toBool()) return Value(true);
         return Value(eval(*e.operands[1], c).toBool());
       }
+      if (leafOperands(e)) {
+        double x, y;
+        Value r;
+        if (leafNumber(*e.operands[0], c.get(), x) && leafNumber(*e.operands[1], c.get(), y) &&
+            numericBinary(e.op, x, y, r))
+          return r;
+      }
       Value a = eval(*e.operands[0], c);
       Value b = eval(*e.operands[1], c);
       if (a.isNumber() && b.isNumber()) {
@@ -549,10 +637,20 @@ Value Evaluator::evalNode(const ast::Expr& e, const ContextPtr& c) {
       return binaryOp(e.op, a, b, log_, e.loc);
     }
     case K::Ternary:
-      return eval(*e.operands[eval(*e.operands[0], c).toBool() ? 1 : 2], c);
+      return eval(*e.operands[evalCondition(*e.operands[0], c) ? 1 : 2], c);
     case K::Call:
       return evalCall(e, c);
     case K::Index: {
+      // v[i] of a vector variable and a numeric leaf: no copy of the vector (indexOp's rules).
+      if (const Value* base = lookupRef(*e.operands[0], c.get())) {
+        double d;
+        if (base->isVector() && leafNumber(*e.operands[1], c.get(), d)) {
+          if (!(d > -1) || d >= 18446744073709551616.0) return Value();
+          const ValueList& list = base->vec();
+          uint64_t i = static_cast<uint64_t>(d);
+          return i < list.size() ? list[i] : Value();
+        }
+      }
       Value v = eval(*e.operands[0], c);
       Value i = eval(*e.operands[1], c);
       return indexOp(v, i, log_, e.loc);
@@ -655,7 +753,7 @@ void Evaluator::evalListElement(const ast::Expr& e, const ContextPtr& c, ValueLi
       return;
     }
     case K::LcIf: {
-      if (eval(*e.operands[0], c).toBool())
+      if (evalCondition(*e.operands[0], c))
         evalListElement(*e.operands[1], c, out);
       else if (e.operands.size() > 2)
         evalListElement(*e.operands[2], c, out);
@@ -720,10 +818,15 @@ void Evaluator::lcFor(const ast::Expr& e, size_t i, const ContextPtr& ctx, Value
   lc->add(s, Value(), dollar);
   // openscad rebinds the one loop context in place, so function literals made in the loop all
   // see the last value; so do we.
+  const ast::Expr& body = *e.operands[0];
+  bool last = i + 1 == e.args.size();
   iterate(seq, e.loc, [&](const Value& v) {
     lc->vars[0].value = v;
     DynamicScope ds(*this, lc.get());
-    lcFor(e, i + 1, lc, out);
+    if (last)
+      evalListElement(body, lc, out);
+    else
+      lcFor(e, i + 1, lc, out);
   });
 }
 
@@ -885,7 +988,7 @@ void Evaluator::bindParameters(Context& fc, const ast::AssignmentList& params,
   size_t positionalGiven = 0;
   for (const ast::Assignment& a : callArgs)
     if (a.name.empty()) ++positionalGiven;
-  fc.vars.reserve(params.size() + 2);
+  fc.vars.reserve(params.size());
   for (size_t k = 0; k < params.size(); ++k) {
     const ast::Assignment& p = params[k];
     Sym s = sym(p);
@@ -1003,7 +1106,7 @@ Value Evaluator::callFunction(const std::string& fname, Sym self, const ast::Ass
       while (x) {
         using K = ast::ExprKind;
         if (x->kind == K::Ternary) {
-          x = x->operands[eval(*x->operands[0], lc).toBool() ? 1 : 2].get();
+          x = x->operands[evalCondition(*x->operands[0], lc) ? 1 : 2].get();
         } else if (x->kind == K::Let) {
           auto next = makeContext(lc);
           assignSequential(x->args, next);

@@ -215,6 +215,39 @@ class Evaluator {
 
   /// eval() of everything but the inline leaves.
   Value evalNode(const ast::Expr& e, const ContextPtr& c);
+  /// The bound value of a plain (not `$`) variable reference, without copying it; null when
+  /// `e` is not one or the variable is unbound (then eval() gives the warning).
+  const Value* lookupRef(const ast::Expr& e, const Context* c) {
+    if (e.kind != ast::ExprKind::Identifier) return nullptr;
+    Sym s = sym(e);
+    if (dollar_[s]) return nullptr;
+    for (const Context* p = c; p; p = p->parent.get())
+      for (const Binding& b : p->vars)
+        if (b.sym == s) return &b.value;
+    return nullptr;
+  }
+  static bool isLeaf(const ast::Expr& e) {
+    return e.kind == ast::ExprKind::Number || e.kind == ast::ExprKind::Identifier;
+  }
+  /// Both operands of a binary node are leaves (numbers, variables).
+  static bool leafOperands(const ast::Expr& e) {
+    return isLeaf(*e.operands[0]) && isLeaf(*e.operands[1]);
+  }
+  /// A number literal or a variable bound to a number, read without evaluating anything.
+  bool leafNumber(const ast::Expr& e, const Context* c, double& out) {
+    if (e.kind == ast::ExprKind::Number) {
+      out = e.number;
+      return true;
+    }
+    const Value* v = lookupRef(e, c);
+    if (v && v->isNumber()) {
+      out = v->toDouble();
+      return true;
+    }
+    return false;
+  }
+  /// eval(e, c).toBool(), without making Values for comparisons of two numeric leaves.
+  bool evalCondition(const ast::Expr& e, const ContextPtr& c);
   /// Argument lists for builtin calls, reused (a call does not allocate one).
   std::vector<Arguments> argumentPool_;
   Arguments takeArguments() {

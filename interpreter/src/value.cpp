@@ -27,12 +27,12 @@ const std::string& emptyString() {
   return empty;
 }
 
-const ValueList& emptyList() {
+}  // namespace
+
+const ValueList& Value::emptyList() {
   static const ValueList empty;
   return empty;
 }
-
-}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // UTF-8
@@ -149,11 +149,6 @@ bool Value::isAscii() const {
   return static_cast<const StringPayload*>(ptr_.get())->ascii;
 }
 
-const ValueList& Value::vec() const {
-  if (type_ != ValueType::Vector || !ptr_) return emptyList();
-  return *static_cast<const ValueList*>(ptr_.get());
-}
-
 std::shared_ptr<const ValueList> Value::vecPtr() const {
   if (type_ != ValueType::Vector || !ptr_)
     return std::shared_ptr<const ValueList>(std::shared_ptr<const ValueList>(), &emptyList());
@@ -180,7 +175,7 @@ bool Value::getDouble(double& out) const {
   return true;
 }
 
-bool Value::toBool() const {
+bool Value::toBoolOther() const {
   switch (type_) {
     case ValueType::Undef:
       return false;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "grammar/grammar.h"
+#include "pool.h"
 
 namespace scad {
 
@@ -23,9 +24,11 @@ using ValueList = std::vector<Value>;
 /// between threads that run at the same time.
 template <typename T>
 using LocalPtr = std::__shared_ptr<T, __gnu_cxx::_S_single>;
+/// A LocalPtr to a new T, allocated from the evaluation thread's pool (pool.h).
 template <typename T, typename... Args>
 LocalPtr<T> makeLocal(Args&&... args) {
-  return std::__make_shared<T, __gnu_cxx::_S_single>(std::forward<Args>(args)...);
+  return std::__allocate_shared<T, __gnu_cxx::_S_single>(pool::Allocator<T>(),
+                                                         std::forward<Args>(args)...);
 }
 class Log;
 class Context;  // the evaluator's lexical environment (see evaluator); closures hold one
@@ -76,13 +79,20 @@ class Value {
 
   /// OpenSCAD truthiness: false for 0, "", [], undef and false; nan, ranges and functions are
   /// true (as 2021.01).
-  bool toBool() const;
+  bool toBool() const {
+    if (type_ == ValueType::Bool || type_ == ValueType::Number) return num_ != 0;
+    return toBoolOther();
+  }
   double toDouble() const { return num_; }  // only meaningful for Number and Bool
   /// True and sets `out` when this is a number (finite, infinite or nan; not a bool), as
   /// openscad's getDouble.
   bool getDouble(double& out) const;
   const std::string& str() const;  // precondition: isString()
-  const ValueList& vec() const;    // precondition: isVector()
+  const ValueList& vec() const {   // precondition: isVector() (else an empty list)
+    if (type_ == ValueType::Vector && ptr_) return *static_cast<const ValueList*>(ptr_.get());
+    return emptyList();
+  }
+  static const ValueList& emptyList();
   /// The shared element list (by value: the payload is stored type-erased). The returned
   /// pointer keeps the list alive; it is for callers outside the evaluation thread's hot
   /// paths (it allocates). Evaluator code keeps a Value copy and uses vec() instead.
@@ -113,6 +123,7 @@ class Value {
   bool operator!=(const Value& o) const { return !(*this == o); }
 
  private:
+  bool toBoolOther() const;
   ValueType type_ = ValueType::Undef;
   double num_ = 0;
   LocalPtr<const void> ptr_;  // string payload, ValueList, RangeValue or FunctionValue; null for []
