@@ -33,11 +33,20 @@ int renderCommand(int argc, char** argv);
 bool parameterSetDefines(const std::string& path, const std::string& set,
                          std::vector<std::string>& defines, std::string& error);
 
+/// What the render command passes to the exporter besides the tree: the main .scad file
+/// (relative import()/surface() paths resolve against its folder) and the interpreter's
+/// stage times for --summary.
+struct GeometryExportContext {
+  std::string mainFile;
+  double parseSeconds = 0, evaluateSeconds = 0;
+};
+
 /// Geometry export (STL/OFF/OBJ, --summary) is provided by cli/export_geometry.cpp once csg/
 /// exists; it registers itself like a subcommand, so the render mode works without it.
 /// Returns the exit code; writes `outPath` ("-" = stdout) via a temporary and a rename.
 using GeometryExporter = int (*)(const scad::Node& root, const std::string& outPath,
-                                 const std::string& format, bool summary);
+                                 const std::string& format, bool summary,
+                                 const GeometryExportContext& context);
 struct GeometryExporterRegistration {
   explicit GeometryExporterRegistration(GeometryExporter fn);
 };

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -17,9 +16,6 @@ namespace scadform {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-// Static initialization runs at program start, so this measures parse + evaluate together
-// (the exporter contract does not carry the interpreter's own stage times).
-const Clock::time_point kProgramStart = Clock::now();
 
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -32,41 +28,26 @@ std::string jsonNumber(double d) {
   return buf;
 }
 
-// The main .scad file's folder. The exporter contract (cli/commands.h) does not pass the
-// input file, so it is recovered from this process's own command line with the render
-// command's rules: the first argument that is neither an option nor an option's value.
-std::string mainFileDirectory() {
-  std::ifstream in("/proc/self/cmdline", std::ios::binary);
-  std::vector<std::string> args;
-  std::string a;
-  while (std::getline(in, a, '\0')) args.push_back(a);
-  for (size_t i = 1; i < args.size(); ++i) {
-    const std::string& s = args[i];
-    if (s == "-o" || s == "--o" || s == "-D" || s == "--D" || s == "-p" || s == "-P" ||
-        s == "--export-format") {
-      ++i;
-      continue;
-    }
-    if (s.size() > 1 && s[0] == '-') continue;
-    size_t slash = s.find_last_of('/');
-    return slash == std::string::npos ? std::string(".") : s.substr(0, slash);
-  }
-  return ".";
+/// The folder of the main .scad file ("." when it has none).
+std::string directoryOf(const std::string& file) {
+  size_t slash = file.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? std::string("/") : file.substr(0, slash);
 }
 
 int exportGeometryTo(const scad::Node& root, const std::string& outPath, const std::string& format,
-                     bool summary);
+                     bool summary, const GeometryExportContext& context);
 
 // A failed render removes an existing output file, so no stale result survives it.
 int exportGeometry(const scad::Node& root, const std::string& outPath, const std::string& format,
-                   bool summary) {
-  int rc = exportGeometryTo(root, outPath, format, summary);
+                   bool summary, const GeometryExportContext& context) {
+  int rc = exportGeometryTo(root, outPath, format, summary, context);
   if (rc != 0 && outPath != "-") std::remove(outPath.c_str());
   return rc;
 }
 
 int exportGeometryTo(const scad::Node& root, const std::string& outPath, const std::string& format,
-                     bool summary) {
+                     bool summary, const GeometryExportContext& context) {
   Clock::time_point t0 = Clock::now();
   csg::MeshFormat fmt;
   if (!csg::meshFormatFromName(format, &fmt)) {
@@ -74,7 +55,7 @@ int exportGeometryTo(const scad::Node& root, const std::string& outPath, const s
     return 2;
   }
   csg::RenderOptions options;
-  options.baseDirectory = mainFileDirectory();
+  options.baseDirectory = directoryOf(context.mainFile);
   csg::RenderResult r = csg::render(
       root, [](const std::string& line) { std::cerr << line << '\n'; }, options);
   Clock::time_point t1 = Clock::now();
@@ -101,8 +82,8 @@ int exportGeometryTo(const scad::Node& root, const std::string& outPath, const s
        << ", \"area\": " << jsonNumber(csg::meshArea(r.mesh)) << ", \"bbox\": {\"min\": ["
        << jsonNumber(b[0]) << ", " << jsonNumber(b[1]) << ", " << jsonNumber(b[2])
        << "], \"max\": [" << jsonNumber(b[3]) << ", " << jsonNumber(b[4]) << ", "
-       << jsonNumber(b[5])
-       << "]}, \"seconds\": {\"parse_evaluate\": " << jsonNumber(seconds(kProgramStart, t0))
+       << jsonNumber(b[5]) << "]}, \"seconds\": {\"parse\": " << jsonNumber(context.parseSeconds)
+       << ", \"evaluate\": " << jsonNumber(context.evaluateSeconds)
        << ", \"geometry\": " << jsonNumber(seconds(t0, t1))
        << ", \"export\": " << jsonNumber(seconds(t1, t2)) << "}}\n";
     // With -o - the mesh owns stdout; the summary then goes to stderr.

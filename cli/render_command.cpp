@@ -187,13 +187,17 @@ int renderCommand(int argc, char** argv) {
   }
 
   int rc = result.exitCode;
+  GeometryExportContext context;
+  context.mainFile = options.file;
+  context.parseSeconds = result.parseSeconds;
+  context.evaluateSeconds = result.evaluateSeconds;
   for (const Output& o : outs) {
     if (o.format == "echo") {
       if (!writeOutput(o.path, echoText)) return 2;
     } else if (o.format == "csg") {
       if (!writeOutput(o.path, scad::dumpCsg(*result.root))) return 2;
     } else {
-      int r = geometryExporter()(*result.root, o.path, o.format, summary);
+      int r = geometryExporter()(*result.root, o.path, o.format, summary, context);
       if (r != 0 && rc == 0) rc = r;
     }
   }

@@ -4,6 +4,7 @@
 #include <pthread.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -165,6 +166,11 @@ void evaluateProgram(Job& job) {
   const RunOptions& options = *job.options;
   Log& log = *job.log;
   RunResult& result = job.result;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point parseStart = Clock::now();
+  auto since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
 
   std::vector<std::string> libraryPath = options.libraryPath;
   for (const auto& p : ast::libraryPathFromEnvironment()) libraryPath.push_back(p);
@@ -176,6 +182,7 @@ void evaluateProgram(Job& job) {
   for (const auto& m : parsed.messages) log.message(Severity::Plain, m.text);
   if (!parsed.file) {
     result.exitCode = 1;
+    result.parseSeconds = since(parseStart);
     return;
   }
   result.parsed = true;
@@ -197,6 +204,8 @@ void evaluateProgram(Job& job) {
     }
   };
   loadUses(*parsed.file);
+  result.parseSeconds = since(parseStart);
+  const Clock::time_point evaluateStart = Clock::now();
 
   Evaluator ev(log, options.file);
   ev.scanNames(*parsed.file);
@@ -237,6 +246,7 @@ void evaluateProgram(Job& job) {
     result.evaluationError = true;
     top->children.clear();
   }
+  result.evaluateSeconds = since(evaluateStart);
 }
 
 void* threadMain(void* arg) {

@@ -26,9 +26,20 @@ d = json.loads(sys.stdin.read())
 assert d["vertices"] == 8 and d["facets"] == 12, d
 assert abs(d["volume"] - 6) < 1e-12 and abs(d["area"] - 22) < 1e-12, d
 assert d["bbox"]["max"] == [1, 2, 3], d
-for k in ("parse_evaluate", "geometry", "export"): assert d["seconds"][k] >= 0, d
+# Seconds per stage: exactly these four, each a number.
+assert sorted(d["seconds"]) == ["evaluate", "export", "geometry", "parse"], d
+for k in ("parse", "evaluate", "geometry", "export"):
+    v = d["seconds"][k]
+    assert isinstance(v, (int, float)) and not isinstance(v, bool) and v >= 0, d
 ' || fail "summary JSON"
 fi
+# import() paths resolve against the main file's folder, whatever the current directory
+# and however the main file is named (relative path, options before it).
+mkdir -p "$work/sub"
+"$scadform" "$work/box.scad" -o "$work/sub/part.stl"
+printf 'import("part.stl");\n' > "$work/sub/imp.scad"
+(cd "$work" && "$scadform" -q -o "$work/imp.stl" sub/imp.scad) || fail "relative import from the main file's folder"
+[ "$(grep -c 'facet normal' "$work/imp.stl")" = 12 ] || fail "relative import facets"
 # A failing render leaves neither a partial nor a stale output, nor a temporary, behind.
 printf 'cube(0);\n' > "$work/empty.scad"
 echo "stale result of an earlier run" > "$work/empty.stl"

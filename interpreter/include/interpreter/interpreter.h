@@ -83,6 +83,10 @@ struct RunResult {
   /// An ERROR stopped evaluation (the root then has no children, as openscad exports nothing).
   bool evaluationError = false;
   NodePtr root;  // the top-level node (openscad's implicit root group), null on parse error
+  /// Wall-clock seconds spent parsing (the main file and its `use`d libraries) and
+  /// evaluating the program into `root` (--summary's "parse" and "evaluate").
+  double parseSeconds = 0;
+  double evaluateSeconds = 0;
 };
 
 /// Parses and evaluates `options.file`. Every diagnostic goes to `sink`.
