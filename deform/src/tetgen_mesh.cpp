@@ -280,11 +280,31 @@ double surfaceDistance(const TriSurface& S, const Eigen::Vector3d& p) {
   return d;
 }
 
+// True when the triangles around vertex v are within about 25 degrees of one plane (moving v a
+// little then changes the shape only a little; a corner or crease vertex must stay).
+bool flatAround(const std::vector<Eigen::Vector3d>& V, const std::vector<std::array<int, 3>>& F,
+                int v) {
+  std::vector<Eigen::Vector3d> normals;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& t : F)
+    if (t[0] == v || t[1] == v || t[2] == v) {
+      const Eigen::Vector3d n = (V[t[1]] - V[t[0]]).cross(V[t[2]] - V[t[0]]);
+      if (n.norm() > 0) normals.push_back(n.normalized());
+      sum += n;
+    }
+  if (normals.empty() || !(sum.norm() > 0)) return false;
+  sum.normalize();
+  for (const Eigen::Vector3d& n : normals)
+    if (n.dot(sum) < std::cos(25.0 * M_PI / 180.0)) return false;
+  return true;
+}
+
 // Make p a vertex of the surface and return its index. Where p falls relative to its nearest
 // triangle decides how, so that no tiny edge or needle triangle appears (those become sliver
 // tets with huge cotangent weights, and the bilaplacian of such a mesh is numerically
 // indefinite): closer than a third of the triangle's shortest edge to a corner that no other
-// handle uses, that corner moves to p; closer than a fifth of it to an edge, both triangles of
+// handle uses (and, unless it is that close already, lies in a nearly flat part of the surface),
+// that corner moves to p; closer than a fifth of it to an edge, both triangles of
 // that edge are split in two; otherwise the triangle is split in three. Orientation is kept.
 // `pinned` marks vertices that must not move (handles placed before); it grows with V.
 int splitSurfaceAt(std::vector<Eigen::Vector3d>& V, std::vector<std::array<int, 3>>& F,
@@ -302,6 +322,10 @@ int splitSurfaceAt(std::vector<Eigen::Vector3d>& V, std::vector<std::array<int, 
     if (!pinned[t[c]] && (q - V[t[c]]).norm() < h / 3.0 &&
         (corner < 0 || (q - V[t[c]]).norm() < (q - V[t[corner]]).norm()))
       corner = c;
+  // a move of a hundredth of an edge changes nothing; a larger one only where the surface is
+  // flat (not at a crease or a corner of the solid)
+  if (corner >= 0 && (p - V[t[corner]]).norm() > 0.01 * h && !flatAround(V, F, t[corner]))
+    corner = -1;
   if (corner >= 0) {
     V[t[corner]] = p;
     pinned[t[corner]] = 1;
@@ -425,10 +449,15 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
       for (int v = 0; v < n && candVertex[i] < 0; ++v)
         if ((surfV[v] - cand[i]).norm() <= same) candVertex[i] = v;
       if (candVertex[i] >= 0) continue;
-      double d = surfaceDistance(S, cand[i]);
-      // interior point; one much closer to the surface than its edges are long joins the
-      // surface instead (an interior vertex that close would make flat, sliver tets)
-      if (side[i] > 0 && d > std::max(onSurface, 0.2 * meanEdge)) continue;
+      Eigen::Vector3d bary;
+      double d = 0;
+      const int nf = nearestFace(surfV, surfF, cand[i], bary, d);
+      double h = std::numeric_limits<double>::infinity();  // the nearest triangle's shortest edge
+      for (int c = 0; c < 3; ++c)
+        h = std::min(h, (surfV[surfF[nf][c]] - surfV[surfF[nf][(c + 1) % 3]]).norm());
+      // interior point; one much closer to the surface than the triangle there is wide joins
+      // the surface instead (an interior vertex that close would make flat, sliver tets)
+      if (side[i] > 0 && d > std::max(onSurface, 0.1 * h)) continue;
       double dOriginal = simplified ? surfaceDistance(original, cand[i]) : d;
       if (sideOriginal[i] < 0 && dOriginal > onSurface) {
         error = owner[i] + " lies outside the solid (distance " + std::to_string(dOriginal) +
