@@ -113,7 +113,8 @@ void addFragments(Evaluator& ev, Node& n, const ast::ModuleInstantiation* inst =
     double d;
     return v.getDouble(d) ? d : dflt;
   };
-  double fn = num("$fn", 0), fa = num("$fa", 12), fs = num("$fs", 2);
+  // A value that is no number counts 0 (and $fa/$fs are then clamped).
+  double fn = num("$fn", 0), fa = num("$fa", 0), fs = num("$fs", 0);
   // openscad checks $fs before $fa.
   if (fs < 0.01) {
     if (inst) ev.log().warning("$fs too small - clamping to 0.010000", inst->loc);
@@ -503,11 +504,11 @@ NodePtr rotate(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
   if (av && av->isVector()) {
     const ValueList& xs = av->vec();
     bool ok = xs.size() <= 3;
-    if (ok) {
-      // openscad reads the angles from the last to the first; an element that is not a number
-      // takes the value read just before it (the next element's, 0 for the last).
+    {
+      // openscad reads up to three angles from the last to the first; an element that is not
+      // a number takes the value read just before it (the next element's, 0 for the last).
       double r[3] = {0, 0, 0}, last = 0;
-      for (size_t k = xs.size(); k-- > 0;) {
+      for (size_t k = std::min<size_t>(xs.size(), 3); k-- > 0;) {
         double d;
         if (xs[k].getDouble(d))
           last = d;
@@ -584,8 +585,9 @@ NodePtr mirror(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
   }
   Matrix m = identity();
   double len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-  // I - 2 v v^T / |v|^2, without a square root: mirror([1, 1, 0]) has exact zeros.
-  if (len2 > 0)
+  // I - 2 v v^T / |v|^2, without a square root: mirror([1, 1, 0]) has exact zeros. Only the
+  // zero vector is no mirror (a tiny one whose square underflows gives nan, as openscad).
+  if (v[0] != 0 || v[1] != 0 || v[2] != 0)
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) m[i][j] = (i == j ? 1.0 : 0.0) - 2 * v[i] * v[j] / len2;
   return withChildren(matrixNode(m), ev, inst, ctx);

@@ -105,8 +105,9 @@ void dumpNode(std::string& out, const Node& n, int depth, bool root = false) {
       out += key;
       out += " = ";
     }
-    if (key == "timestamp" && value.kind == Param::Kind::Number) {
-      // A file's mtime in seconds, printed whole.
+    if ((key == "timestamp" || key == "slices" || key == "convexity") &&
+        value.kind == Param::Kind::Number && std::fabs(value.number) < 9e18) {
+      // Integers in openscad's nodes (a file's mtime in seconds; counts): printed whole.
       out += std::to_string((long long)value.number);
     } else if (key == "file" && value.kind == Param::Kind::String && readsFile(n.name)) {
       appendQuotedString(out, dumpFileName(n, value.text));

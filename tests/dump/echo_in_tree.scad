@@ -1,0 +1,2 @@
+union() { echo("in union"); cube(); }
+translate([1, 0, 0]) echo("in translate");
