@@ -384,10 +384,10 @@ void Evaluator::trace(EvalError& e, const std::string& calleeName, const ast::Lo
   }
 }
 
-void Evaluator::enterFrame(int units, const std::string& kind, const std::string& fname,
+void Evaluator::enterFrame(int units, const char* kind, const std::string& fname,
                            const ast::Location& loc) {
   if (stackUnits_ + units > kStackBudget)
-    fail("Recursion detected calling " + kind + " '" + fname + "'", loc);
+    fail(std::string("Recursion detected calling ") + kind + " '" + fname + "'", loc);
   stackUnits_ += units;
 }
 

@@ -303,8 +303,7 @@ class Evaluator {
   template <typename F>
   bool iterate(const Value& v, const ast::Location& loc, F&& f);
 
-  void enterFrame(int units, const std::string& kind, const std::string& fname,
-                  const ast::Location& loc);
+  void enterFrame(int units, const char* kind, const std::string& fname, const ast::Location& loc);
 
   Log& log_;
   /// This evaluator's tag in the AST's symbol caches (unique per Evaluator in the process).

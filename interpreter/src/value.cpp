@@ -122,51 +122,53 @@ uint64_t RangeValue::numValues() const {
 // ---------------------------------------------------------------------------------------------
 // Construction and access
 
-Value::Value(std::string s)
-    : type_(ValueType::String), ptr_(makeLocal<const StringPayload>(std::move(s))) {}
+Value::Value(std::string s) : type_(ValueType::String) {
+  setPayload(makeLocal<const StringPayload>(std::move(s)));
+}
 
 Value::Value(ValueList v) : type_(ValueType::Vector) {
-  if (!v.empty()) ptr_ = makeLocal<const ValueList>(std::move(v));
+  if (!v.empty()) setPayload(makeLocal<const ValueList>(std::move(v)));
 }
 
 Value::Value(std::shared_ptr<const ValueList> v) : type_(ValueType::Vector) {
   // Values count references without atomics (see LocalPtr): the list is copied.
-  if (v && !v->empty()) ptr_ = makeLocal<const ValueList>(*v);
+  if (v && !v->empty()) setPayload(makeLocal<const ValueList>(*v));
 }
 
-Value::Value(RangeValue r) : type_(ValueType::Range), ptr_(makeLocal<const RangeValue>(r)) {}
+Value::Value(RangeValue r) : type_(ValueType::Range) { setPayload(makeLocal<const RangeValue>(r)); }
 
-Value::Value(FunctionValue f)
-    : type_(ValueType::Function), ptr_(makeLocal<const FunctionValue>(std::move(f))) {}
+Value::Value(FunctionValue f) : type_(ValueType::Function) {
+  setPayload(makeLocal<const FunctionValue>(std::move(f)));
+}
 
 const std::string& Value::str() const {
   if (type_ != ValueType::String) return emptyString();
-  return static_cast<const StringPayload*>(ptr_.get())->text;
+  return static_cast<const StringPayload*>(raw())->text;
 }
 
 bool Value::isAscii() const {
   if (type_ != ValueType::String) return true;
-  return static_cast<const StringPayload*>(ptr_.get())->ascii;
+  return static_cast<const StringPayload*>(raw())->ascii;
 }
 
 std::shared_ptr<const ValueList> Value::vecPtr() const {
-  if (type_ != ValueType::Vector || !ptr_)
+  if (type_ != ValueType::Vector || !owns_)
     return std::shared_ptr<const ValueList>(std::shared_ptr<const ValueList>(), &emptyList());
-  LocalPtr<const void> keep = ptr_;
-  return std::shared_ptr<const ValueList>(static_cast<const ValueList*>(ptr_.get()),
+  LocalPtr<const void> keep = payload();
+  return std::shared_ptr<const ValueList>(static_cast<const ValueList*>(raw()),
                                           [keep](const ValueList*) mutable { keep.reset(); });
 }
 
 const RangeValue& Value::range() const {
   static const RangeValue none{};
   if (type_ != ValueType::Range) return none;
-  return *static_cast<const RangeValue*>(ptr_.get());
+  return *static_cast<const RangeValue*>(raw());
 }
 
 const FunctionValue& Value::function() const {
   static const FunctionValue none{};
   if (type_ != ValueType::Function) return none;
-  return *static_cast<const FunctionValue*>(ptr_.get());
+  return *static_cast<const FunctionValue*>(raw());
 }
 
 bool Value::getDouble(double& out) const {
@@ -214,7 +216,7 @@ const char* Value::typeName() const {
 }
 
 size_t Value::length() const {
-  if (type_ == ValueType::String) return static_cast<const StringPayload*>(ptr_.get())->codePoints;
+  if (type_ == ValueType::String) return static_cast<const StringPayload*>(raw())->codePoints;
   if (type_ == ValueType::Vector) return vec().size();
   return 0;
 }
@@ -302,7 +304,7 @@ bool Value::operator==(const Value& o) const {
     case ValueType::Number:
       return num_ == o.num_;
     case ValueType::String:
-      return ptr_ == o.ptr_ || str() == o.str();
+      return raw() == o.raw() || str() == o.str();
     case ValueType::Vector: {
       const ValueList& a = vec();
       const ValueList& b = o.vec();
@@ -320,7 +322,7 @@ bool Value::operator==(const Value& o) const {
     case ValueType::Function:
       // The same function value (an alias of one literal evaluation) is equal to itself;
       // two evaluations of a literal are different functions.
-      return ptr_ == o.ptr_;
+      return raw() == o.raw();
   }
   return false;
 }

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,53 @@ enum class ValueType { Undef, Bool, Number, String, Vector, Range, Function };
 class Value {
  public:
   Value() = default;  // undef
+  // Copying shares the payload. (Written out so that destroying a number or bool, the common
+  // case, is an inline test rather than a call into the shared pointer's release.)
+  Value(const Value& o) : type_(o.type_), num_(o.num_) {
+    if (o.owns_) {
+      new (storage_) Payload(o.payload());
+      owns_ = true;
+    }
+  }
+  Value(Value&& o) noexcept : type_(o.type_), num_(o.num_) {
+    if (o.owns_) {
+      new (storage_) Payload(std::move(o.payload()));
+      owns_ = true;
+      o.release();
+      o.type_ = ValueType::Undef;
+    }
+  }
+  Value& operator=(const Value& o) {
+    if (this == &o) return *this;
+    ValueType t = o.type_;  // read first: releasing the old payload may destroy `o`
+    double n = o.num_;
+    if (o.owns_)
+      setPayload(o.payload());
+    else
+      release();
+    type_ = t;
+    num_ = n;
+    return *this;
+  }
+  Value& operator=(Value&& o) noexcept {
+    if (this == &o) return *this;
+    ValueType t = o.type_;
+    double n = o.num_;
+    if (o.owns_) {
+      Payload p(std::move(o.payload()));
+      o.release();
+      o.type_ = ValueType::Undef;
+      setPayload(std::move(p));
+    } else {
+      release();
+    }
+    type_ = t;
+    num_ = n;
+    return *this;
+  }
+  ~Value() {
+    if (owns_) payload().~Payload();
+  }
   static Value undef() { return Value(); }
   Value(bool b) : type_(ValueType::Bool), num_(b ? 1 : 0) {}
   Value(double d) : type_(ValueType::Number), num_(d) {}
@@ -89,7 +137,7 @@ class Value {
   bool getDouble(double& out) const;
   const std::string& str() const;  // precondition: isString()
   const ValueList& vec() const {   // precondition: isVector() (else an empty list)
-    if (type_ == ValueType::Vector && ptr_) return *static_cast<const ValueList*>(ptr_.get());
+    if (type_ == ValueType::Vector && owns_) return *static_cast<const ValueList*>(raw());
     return emptyList();
   }
   static const ValueList& emptyList();
@@ -124,9 +172,30 @@ class Value {
 
  private:
   bool toBoolOther() const;
+  // The payload: string, ValueList (none for []), RangeValue or FunctionValue. Constructed in
+  // `storage_` only when owns_ is set.
+  using Payload = LocalPtr<const void>;
+  Payload& payload() { return *reinterpret_cast<Payload*>(storage_); }
+  const Payload& payload() const { return *reinterpret_cast<const Payload*>(storage_); }
+  const void* raw() const { return owns_ ? payload().get() : nullptr; }
+  void setPayload(Payload p) {
+    if (owns_) {
+      payload() = std::move(p);
+    } else {
+      new (storage_) Payload(std::move(p));
+      owns_ = true;
+    }
+  }
+  void release() {
+    if (owns_) {
+      payload().~Payload();
+      owns_ = false;
+    }
+  }
   ValueType type_ = ValueType::Undef;
+  bool owns_ = false;
   double num_ = 0;
-  LocalPtr<const void> ptr_;  // string payload, ValueList, RangeValue or FunctionValue; null for []
+  alignas(Payload) unsigned char storage_[sizeof(Payload)];
 };
 
 /// OpenSCAD number formatting (double-conversion, 6 significant digits, "-0" printed as "0",
