@@ -356,6 +356,57 @@ std::string scriptTag(const std::string& s) {
   return looksLikeTag && tag != "Zzzz" ? tag : s;
 }
 
+// The script text() detects in its string: the one script all its letters share, "" when there
+// is none (only digits, spaces, punctuation) or more than one. A table of the common scripts'
+// blocks; code points outside it count as common.
+std::string detectScript(const std::string& s) {
+  struct Block {
+    unsigned first, last;
+    const char* tag;
+  };
+  static const Block blocks[] = {
+      {0x41, 0x5A, "Latn"},       {0x61, 0x7A, "Latn"},     {0xAA, 0xAA, "Latn"},
+      {0xBA, 0xBA, "Latn"},       {0xC0, 0xD6, "Latn"},     {0xD8, 0xF6, "Latn"},
+      {0xF8, 0x2AF, "Latn"},      {0x1D00, 0x1D25, "Latn"}, {0x1E00, 0x1EFF, "Latn"},
+      {0x2C60, 0x2C7F, "Latn"},   {0xA722, 0xA7FF, "Latn"}, {0xFB00, 0xFB06, "Latn"},
+      {0xFF21, 0xFF3A, "Latn"},   {0xFF41, 0xFF5A, "Latn"}, {0x370, 0x373, "Grek"},
+      {0x375, 0x377, "Grek"},     {0x37A, 0x37D, "Grek"},   {0x37F, 0x37F, "Grek"},
+      {0x384, 0x384, "Grek"},     {0x386, 0x386, "Grek"},   {0x388, 0x3E1, "Grek"},
+      {0x3F0, 0x3FF, "Grek"},     {0x1F00, 0x1FFE, "Grek"}, {0x400, 0x484, "Cyrl"},
+      {0x487, 0x52F, "Cyrl"},     {0x2DE0, 0x2DFF, "Cyrl"}, {0xA640, 0xA69F, "Cyrl"},
+      {0x531, 0x58A, "Armn"},     {0x58D, 0x58F, "Armn"},   {0x591, 0x5F4, "Hebr"},
+      {0xFB1D, 0xFB4F, "Hebr"},   {0x600, 0x604, "Arab"},   {0x606, 0x60B, "Arab"},
+      {0x60D, 0x61A, "Arab"},     {0x61C, 0x61E, "Arab"},   {0x620, 0x63F, "Arab"},
+      {0x641, 0x64A, "Arab"},     {0x656, 0x66F, "Arab"},   {0x671, 0x6DC, "Arab"},
+      {0x6DE, 0x6FF, "Arab"},     {0x750, 0x77F, "Arab"},   {0x8A0, 0x8FF, "Arab"},
+      {0xFB50, 0xFDFF, "Arab"},   {0xFE70, 0xFEFC, "Arab"}, {0x900, 0x950, "Deva"},
+      {0x953, 0x963, "Deva"},     {0x966, 0x97F, "Deva"},   {0xE01, 0xE3A, "Thai"},
+      {0xE40, 0xE5B, "Thai"},     {0x10A0, 0x10FF, "Geor"}, {0x1100, 0x11FF, "Hang"},
+      {0x3131, 0x318E, "Hang"},   {0xAC00, 0xD7A3, "Hang"}, {0x3041, 0x3096, "Hira"},
+      {0x309D, 0x309F, "Hira"},   {0x30A1, 0x30FA, "Kana"}, {0x30FD, 0x30FF, "Kana"},
+      {0x3400, 0x4DBF, "Hani"},   {0x4E00, 0x9FFF, "Hani"}, {0xF900, 0xFAFF, "Hani"},
+      {0x20000, 0x2FA1F, "Hani"},
+  };
+  std::string found;
+  for (size_t i = 0; i < s.size();) {
+    unsigned char c = static_cast<unsigned char>(s[i]);
+    int len = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
+    unsigned cp = len == 1 ? c : len == 2 ? c & 0x1F : len == 3 ? c & 0x0F : c & 0x07;
+    for (int k = 1; k < len && i + k < s.size(); ++k)
+      cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+    i += size_t(len);
+    for (const Block& b : blocks)
+      if (cp >= b.first && cp <= b.last) {
+        if (found.empty())
+          found = b.tag;
+        else if (found != b.tag)
+          return "";
+        break;
+      }
+  }
+  return found;
+}
+
 // The scripts harfbuzz writes right to left (the direction text() takes from a given script).
 bool rightToLeftScript(const std::string& tag) {
   static const char* const rtl[] = {"Arab", "Hebr", "Syrc", "Thaa", "Cprt", "Khar", "Phnx", "Nkoo",
@@ -378,7 +429,9 @@ NodePtr text(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argument
   auto str = [&](const char* k, const char* dflt) {
     return Param::makeString(given(k) ? a.get(k)->str() : std::string(dflt));
   };
+  // A given script name (see scriptTag), else the script of the text's letters.
   std::string script = given("script") ? scriptTag(a.get("script")->str()) : "";
+  if (script.empty() && given("text")) script = detectScript(a.get("text")->str());
   auto n = node("text");
   n->params.emplace_back("text", str("text", ""));
   n->params.emplace_back("size", Param::makeNumber(a.number("size", 10)));
@@ -389,12 +442,8 @@ NodePtr text(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argument
                              ? str("direction", "ltr")
                              : Param::makeString(rightToLeftScript(script) ? "rtl" : "ltr"));
   n->params.emplace_back("language", str("language", "en"));
-  // openscad prints the script only when it has one (given, or detected from non-empty text).
-  {
-    const Value* t = a.get("text");
-    if (a.has("script") || (t && t->isString() && !t->str().empty()))
-      n->params.emplace_back("script", Param::makeString(script.empty() ? "Latn" : script));
-  }
+  // openscad prints the script only when it has one.
+  if (!script.empty()) n->params.emplace_back("script", Param::makeString(script));
   n->params.emplace_back("halign", str("halign", "left"));
   n->params.emplace_back("valign", str("valign", "baseline"));
   addFragments(ev, *n);

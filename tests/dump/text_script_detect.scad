@@ -1,0 +1,15 @@
+text("\u0645\u0631");
+text("\u03b1\u03b2");
+text("1 2");
+text("a\u03b1");
+text("\u03b1a");
+text("a-b 1!");
+text("\u00e9\u0301");
+text("\u05d0");
+text("\u4e2d");
+text("\u3042\u30a2");
+text("\u0410");
+text("a", script = "Grek");
+text("\u0645", direction = "ltr");
+text("\u00d7");
+text("\u0640");
