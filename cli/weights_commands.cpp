@@ -20,7 +20,7 @@ const char* kWeightsUsage =
     "usage: scadform weights IN --handles H.txt -o W.txt [--format lbs|dmat|plain]\n"
     "                        [--method nearest|linear|bbw] [--no-bounds] [--no-normalize]\n"
     "                        [--handle-tolerance T] [--tolerance K] [--threads N]\n"
-    "                        [--qp-damping F]\n"
+    "                        [--qp-damping F] [--qp-interior-point]\n"
     "                        [--switches S] [--max-faces N] [--voxel-split 5|6] [--voxel D]\n"
     "       scadform weights --vertices V.txt --tets T.txt --handles H.txt -o W.txt ...\n"
     "  IN: .scad (rendered), .stl/.off/.obj (TetGen, handles inserted), .mesh, .node/.ele,\n"
@@ -91,6 +91,8 @@ int parse(int argc, char** argv, bool deformCmd, Options& o) {
     } else if (a == "--tolerance") {
       if (!value(v) || !parseNumber(v, o.bbw.tolerance) || !(o.bbw.tolerance > 0))
         return usage(text, "--tolerance needs a positive KKT tolerance");
+    } else if (a == "--qp-interior-point") {
+      o.bbw.interior_point = true;
     } else if (a == "--qp-damping") {
       if (!value(v) || !parseNumber(v, o.bbw.add_fraction) || o.bbw.add_fraction < 0 ||
           o.bbw.add_fraction >= 1)

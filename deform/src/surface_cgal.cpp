@@ -13,8 +13,8 @@
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <sstream>
 
@@ -129,8 +129,9 @@ std::vector<int> classifyPoints(const TriSurface& S, const Eigen::MatrixXd& P) {
   return side;
 }
 
-static double kShapeWeight =
-    std::getenv("SCADFORM_LT_SHAPE") ? std::atof(std::getenv("SCADFORM_LT_SHAPE")) : 0.5;
+namespace {
+const double kShapeWeight = 0.5;  // Lindstrom-Turk shape term (volume and boundary: 0.5 each)
+}  // namespace
 
 bool simplifySurface(const TriSurface& S, int maxFaces, TriSurface& out, std::string& error) {
   if (maxFaces < 4) {
@@ -152,6 +153,23 @@ bool simplifySurface(const TriSurface& S, int maxFaces, TriSurface& out, std::st
                            .get_placement(SMS::LindstromTurk_placement<Mesh>(lt))
                            .filter(SMS::Bounded_normal_change_filter<>()));
     m.collect_garbage();
+    // Then caps (an angle over 160 degrees: flip the long edge) and needles (longest over
+    // shortest edge above 8: collapse the short edge, if shorter than half the mean edge),
+    // from the collapse or already in the input (bunny.stl has angles of 0.15 degrees). Kept
+    // only if the result is still a closed surface without self-intersections.
+    {
+      Mesh cleaned = m;
+      double mean = 0;
+      for (Mesh::Edge_index e : cleaned.edges())
+        mean += std::sqrt(CGAL::squared_distance(cleaned.point(cleaned.vertex(e, 0)),
+                                                 cleaned.point(cleaned.vertex(e, 1))));
+      mean /= std::max<double>(1.0, double(cleaned.number_of_edges()));
+      // false only means that some faces could not be improved
+      PMP::experimental::remove_almost_degenerate_faces(cleaned, std::cos(160.0 * CGAL_PI / 180.0),
+                                                        8.0, 0.5 * mean);
+      cleaned.collect_garbage();
+      if (CGAL::is_closed(cleaned) && !PMP::does_self_intersect(cleaned)) m = std::move(cleaned);
+    }
     out = fromMesh(m);
     if (out.F.rows() > maxFaces) {
       error = "simplification stopped at " + std::to_string(out.F.rows()) + " triangles (target " +
