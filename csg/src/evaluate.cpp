@@ -216,6 +216,64 @@ Geometry materialize(Evaluator& ev, const Part& p) {
   return g;
 }
 
+/// True when a plane with a clear gap separates two polygon soups: the candidate directions
+/// are the faces' normals; the gap must exceed 1e-9 of the coordinates' magnitude, far above
+/// the rounding of the dot products, so "separated" soups share no point and their
+/// concatenation is exactly their union. (A sufficient test; big pairs are not tried.)
+bool separated(const PolyMesh& a, const PolyMesh& b) {
+  size_t va = 0, vb = 0;
+  for (const auto& f : a.faces) va += f.size();
+  for (const auto& f : b.faces) vb += f.size();
+  if ((a.faces.size() + b.faces.size()) * (va + vb) > 4000000) return false;
+  double scale = 0;
+  for (const PolyMesh* m : {&a, &b}) {
+    for (const auto& f : m->faces) {
+      for (const auto& p : f) {
+        scale = std::max({scale, std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2])});
+      }
+    }
+  }
+  auto range = [](const PolyMesh& m, const Vec3& n, double* lo, double* hi) {
+    *lo = INFINITY;
+    *hi = -INFINITY;
+    for (const auto& f : m.faces) {
+      for (const auto& p : f) {
+        double d = n[0] * p[0] + n[1] * p[1] + n[2] * p[2];
+        *lo = std::min(*lo, d);
+        *hi = std::max(*hi, d);
+      }
+    }
+  };
+  for (const PolyMesh* m : {&a, &b}) {
+    for (const auto& f : m->faces) {
+      Vec3 n{0, 0, 0};
+      for (size_t i = 0; i < f.size(); ++i) {
+        const Vec3 &p = f[i], &q = f[(i + 1) % f.size()];
+        n[0] += (p[1] - q[1]) * (p[2] + q[2]);
+        n[1] += (p[2] - q[2]) * (p[0] + q[0]);
+        n[2] += (p[0] - q[0]) * (p[1] + q[1]);
+      }
+      double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (!(len > 0)) continue;
+      for (double& c : n) c /= len;
+      double alo, ahi, blo, bhi;
+      range(a, n, &alo, &ahi);
+      range(b, n, &blo, &bhi);
+      double gap = 1e-9 * (scale + 1);
+      if (blo > ahi + gap || alo > bhi + gap) return true;
+    }
+  }
+  return false;
+}
+
+/// Whether two geometries with boxes `ba`, `bb` may share a point.
+bool mayTouch(const Geometry& a, const Geometry& b, const BBox3& ba, const BBox3& bb) {
+  if (!ba.overlaps(bb)) return false;
+  if (a.kind == Geometry::Kind::Mesh3D && b.kind == Geometry::Kind::Mesh3D)
+    return !separated(*a.mesh, *b.mesh);
+  return true;
+}
+
 /// Splits `items` (indices into `geos`) into groups that need no exact operation among
 /// themselves: polygon soups whose (widened) boxes are pairwise disjoint are concatenated into
 /// one soup, which is exactly their union; exact solids stay alone. Greedy, largest first.
@@ -235,7 +293,7 @@ std::vector<Geometry> disjointGroups(Evaluator& ev, const std::vector<Geometry>&
     for (auto& grp : groups) {
       bool clash = false;
       for (size_t j : grp) {
-        if (boxes[i].overlaps(boxes[j])) {
+        if (mayTouch(geos[i], geos[j], boxes[i], boxes[j])) {
           clash = true;
           break;
         }
@@ -337,6 +395,10 @@ Geometry joinParts(Evaluator& ev, const std::vector<Part>& input, bool final, Me
   if (parts.empty()) return Geometry::empty();
   if (parts.size() == 1 && !final) return materialize(ev, parts[0]);
   size_t n = parts.size();
+  // Soups are moved into place now (cheap, in doubles); exact solids only when they must.
+  for (auto& p : parts) {
+    if (p.g.kind == Geometry::Kind::Mesh3D && !p.chain.empty()) p = Part{materialize(ev, p), {}};
+  }
   std::vector<BBox3> boxes(n);
   for (size_t i = 0; i < n; ++i) boxes[i] = partBox(ev, parts[i]);
   std::vector<size_t> parent(n);
@@ -347,7 +409,8 @@ Geometry joinParts(Evaluator& ev, const std::vector<Part>& input, bool final, Me
   };
   for (size_t i = 0; i < n; ++i) {
     for (size_t j = i + 1; j < n; ++j) {
-      if (boxes[i].overlaps(boxes[j])) parent[find(i)] = find(j);
+      if (find(i) != find(j) && mayTouch(parts[i].g, parts[j].g, boxes[i], boxes[j]))
+        parent[find(i)] = find(j);
     }
   }
   std::map<size_t, std::vector<size_t>> clusters;

@@ -46,8 +46,15 @@ using DoublePoint = CGAL::Simple_cartesian<double>::Point_3;
 /// Constrained Delaunay triangulation (in doubles, projected along the facet normal) of one
 /// simple facet polygon, appended to `tris` with the polygon's orientation. False when the
 /// polygon is degenerate in doubles (the caller then uses CGAL's exact triangulation).
-bool triangulateFacet(const std::vector<DoublePoint>& pts, const std::vector<std::size_t>& pg,
+bool triangulateFacet(const std::vector<DoublePoint>& pts, const std::vector<std::size_t>& corners,
                       std::vector<std::vector<std::size_t>>* tris) {
+  // Corners that round to the same double become one vertex of the exported mesh anyway.
+  std::vector<std::size_t> pg;
+  for (std::size_t k : corners) {
+    if (pg.empty() || pts[pg.back()] != pts[k]) pg.push_back(k);
+  }
+  while (pg.size() > 1 && pts[pg.front()] == pts[pg.back()]) pg.pop_back();
+  if (pg.size() < 3) return true;  // collapsed to a segment: no area to export
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
   using PT = CGAL::Projection_traits_3<EK>;
   using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, PT>;
@@ -69,7 +76,7 @@ bool triangulateFacet(const std::vector<DoublePoint>& pts, const std::vector<std
     std::vector<CDT::Vertex_handle> vh;
     for (std::size_t k : pg) {
       auto v = cdt.insert(EK::Point_3(pts[k].x(), pts[k].y(), pts[k].z()));
-      if (v->info() != 0 && v->info() != k + 1) return false;  // two corners on one point
+      if (v->info() != 0 && v->info() != k + 1) return false;  // a pinched polygon
       v->info() = k + 1;
       vh.push_back(v);
     }
@@ -263,8 +270,8 @@ void nefToTriangles(const Nef& nef, std::vector<Vec3>* vertices,
       std::vector<std::vector<std::size_t>> polys;
       // Facets without holes come out whole and are triangulated here in doubles (the
       // exported precision; CGAL's exact constrained triangulation cost a fifth of the
-      // render on curved models). Facets with holes, and big non-convex ones (the ear
-      // clipper is quadratic), go through CGAL's exact triangulation.
+      // render on curved models). Facets with holes, and any facet the double triangulation
+      // cannot take (pinched after rounding), go through CGAL's exact triangulation.
       CGAL::nef_to_pm::collect_polygon_mesh_info(pts, polys, nef, shell, conv, false);
       std::vector<std::vector<std::size_t>> tris;
       bool exact = false;
