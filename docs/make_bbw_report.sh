@@ -44,7 +44,13 @@ for m in frame spot tyra bunny; do
   bbwline=$(last "$W/$m.bbw.log")
   iters=$(echo "$bbwline" | grep -o '[0-9]* iterations' | head -1 || true)
   kkt=$(echo "$bbwline" | grep -o 'KKT residual [0-9.e+-]*' | head -1 || true)
-  rows="$rows$row | ${iters:-?}, ${kkt:-?} |"$'\n'
+  # uniqueness: the interior point path (then an active-set polish) must reach the same weights
+  "$S" weights "$W/$m.mesh" --handles "$DATA/${m}_handles.txt" --qp-interior-point \
+    -o "$W/$m.ipm.txt" --format plain 2>/dev/null
+  diff=$(paste -d' ' "$W/$m.bbw.txt" "$W/$m.ipm.txt" |
+    awk '{ n = NF / 2; for (j = 1; j <= n; j++) { d = $j - $(j + n); if (d < 0) d = -d; if (d > m) m = d } }
+         END { printf "%.2g", m + 0 }')
+  rows="$rows$row | ${iters:-?}, ${kkt:-?} | $diff |"$'\n'
 done
 
 # Question 3.1 (no bounds) and 3.2 (no normalization) on spot.
@@ -115,18 +121,22 @@ and picture below comes from that script.
 
 ## Timings (seconds; TetGen \`pq1.414Y\`, handles inserted)
 
-| model | vertices | tets | handles | tetrahedralize | nearest | linear | bbw | bbw solver |
-|---|---|---|---|---|---|---|---|---|
+| model | vertices | tets | handles | tetrahedralize | nearest | linear | bbw | bbw solver | max abs diff vs interior point |
+|---|---|---|---|---|---|---|---|---|---|
 $rows
 (Each weight time is a whole \`scadform weights\` run on the saved tet mesh, including reading
 it. For scale: libigl's \`igl::bbw\` takes 5.8 s on spot, 39 s on bunny and 55 s on tyra on this
 kind of machine.)
 
-**Known limitation.** On tyra and bunny (surfaces simplified to 10,000 faces first) the
-assembled Q = L M⁻¹ L is not numerically positive semidefinite (lumped masses span 4e-6 to 766),
-and two solver paths stop at different weights (max difference 0.07 on tyra, 0.97 on bunny,
-\`bench/bbw/RESULTS.md\`) although both pass the KKT test; their weights are therefore not
-unique to 1e-6. spot agrees to 2.5e-13.
+**Uniqueness.** The last column compares the default solve (damped primal-dual active set)
+with an independent path to the same minimizer (\`--qp-interior-point\`: interior point, then an
+active-set polish); both pass the per-row KKT test at 1e-8. Earlier, on tyra and bunny, they
+differed by 0.07 and 0.97: handle points a rounding error away from surface vertices of the
+simplified surfaces were inserted as separate vertices (edges of 1e-5, cotangent weights of
+8e6, an indefinite assembled Q) and the KKT test scaled every row by the largest one. Handles
+now take a nearby surface vertex (moving it onto the handle) or split an edge instead, caps and
+needles of simplified surfaces are flipped or collapsed, and the KKT residual is relative per
+row (\`bench/bbw/RESULTS.md\`).
 
 ## Rest and deformed shapes
 

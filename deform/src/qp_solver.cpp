@@ -9,14 +9,19 @@
 //   g        A x + c, the gradient; at a solution g_i = 0 where lo_i < x_i < hi_i, g_i >= 0 where
 //            x_i = lo_i (the multiplier of the lower bound), g_i <= 0 where x_i = hi_i
 //   S_lo,S_hi the active sets (variables held at lo / hi), I the rest (inactive)
-//   A_S      A with the rows and columns of S replaced by those of diag(A): same sparsity
-//            pattern as A, so CHOLMOD's symbolic analysis of A is done once per solver and every
-//            step costs one numeric factorization
-//   gscale   ||A||_inf * max(||x||_inf, 1) + ||c||_inf, the size of the terms that form g
+//   A_S      A with the rows and columns of S replaced by those of the identity, kept as an
+//            LDL' factor (AMD ordering chosen once per matrix) that CHOLMOD updates by row
+//            deletions/additions when S changes, instead of refactorizing
+//   s_i      sum_j |A_ij| * max(||x||_inf, 1) + |c_i|, the size of the terms that form g_i
+//            (per row: one scale for all rows, ||A||_inf, hid wrong gradients in rows of small
+//            entries when a few rows, from sliver tets, had huge ones)
 //   KKT residual  max_i of the bound violation max(0, lo_i - x_i, x_i - hi_i) and the natural
-//            residual |x_i - clip(x_i - g_i / gscale, lo_i, hi_i)|, which is 0 exactly when
-//            stationarity, dual feasibility and complementarity hold (it is |g_i|/gscale on a
-//            free variable and min(distance to the bound, |g_i|/gscale) next to a bound).
+//            residual |x_i - clip(x_i - g_i / s_i, lo_i, hi_i)|, which is 0 exactly when
+//            stationarity, dual feasibility and complementarity hold (it is |g_i|/s_i on a
+//            free variable and min(distance to the bound, |g_i|/s_i) next to a bound)
+//   settle   1e-2: PDAS makes no change smaller than settle * tolerance (a violation of the
+//            bound, a multiplier of the wrong sign relative to s_i); the result is clipped
+//            onto the box and its KKT residual checked
 //
 // Algorithm
 //   1. Primal-dual active set (Hintermueller, Ito, Kunisch 2002: a semismooth Newton method on
@@ -25,18 +30,21 @@
 //      {x0 > hi}). Each step solves the equality-constrained problem
 //          A_S x = r,  r_I = -c_I - A_IS x_S,  x_S = bound (exactly)
 //      then sets  S_lo = {i in I: x_i < lo_i} u {i in S_lo: g_i > 0},  likewise S_hi, releasing
-//      every variable whose multiplier has the wrong sign. When the sets repeat, x satisfies KKT
-//      up to the linear solve's rounding and holds the bounds exactly. Unlike a classic active
-//      set it changes many constraints per step, so it needs a handful of factorizations rather
-//      than one per constraint; it is what libigl's active set does too, but without
-//      re-analysing the pattern each step.
+//      every variable whose multiplier has the wrong sign (additions damped: only violations
+//      of at least addFraction times the largest one; changes below settle * tol not made). When
+//      the sets repeat, x satisfies KKT up to the linear solve's rounding and holds the bounds
+//      exactly. Unlike a classic active set it changes many constraints per step, so it needs a
+//      handful of factorizations rather than one per constraint; it is what libigl's active set
+//      does too, but without re-analysing the pattern each step.
 //   2. PDAS is not guaranteed to converge for A that is not an M-matrix (Q is not) and can cycle.
 //      Every active set visited is remembered; on a repeat (a cycle) or after maxIterations/2
 //      steps, the solver switches to a Mehrotra predictor-corrector primal-dual interior point
 //      method on the same analysis (the Newton matrix is A + Z_lo/S_lo + Z_hi/S_hi, a diagonal
-//      change), which converges from any interior start, and then polishes: the active sets
-//      read from the interior point ({s_lo * gscale < z_lo}, likewise hi) restart PDAS, which then
-//      needs one or two steps to put x exactly on its bounds.
+//      change), which converges from any interior start. It stops when its iterate passes the
+//      KKT test with margin (settle * tol); otherwise (barrier exhausted in floating point) the
+//      best iterate is polished: the active sets read from it ({(x - lo) * s < z_lo}, likewise
+//      hi) restart plain PDAS. BoxQPOptions::interiorPointFirst takes this path from the start
+//      (an independent route to the minimizer, for checking uniqueness).
 //   3. The result is accepted only if its KKT residual is within the tolerance; otherwise the
 //      result says so (ok = false, message) and x holds the best point found.
 #include "qp_solver.h"

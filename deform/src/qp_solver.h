@@ -39,8 +39,8 @@ struct BoxQPResult {
 ///   dual feasibility  max(0, -g_i) at a lower bound, max(0, g_i) at an upper bound,
 ///   primal feasibility max(0, lo_i - x_i, x_i - hi_i) (relative to max(1, |bounds|)),
 ///   complementarity   |min(x_i - lo_i, hi_i - x_i) * g_i| on variables not at a bound,
-/// with gradient terms divided by gscale = ||A||_inf * max(||x||_inf, 1) + ||c||_inf.
-/// `atBound` marks variables the solver placed exactly at a bound (their g is a multiplier).
+/// with the gradient terms of row i divided by s_i = sum_j |A_ij| * max(||x||_inf, 1) + |c_i|
+/// (the natural residual |x_i - clip(x_i - g_i / s_i)|, see qp_solver.cpp).
 double kktResidual(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& c,
                    const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const Eigen::VectorXd& x);
 
