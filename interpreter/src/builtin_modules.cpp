@@ -137,11 +137,26 @@ bool allNumbers(const Value& v, size_t n) {
   return true;
 }
 
-// A file argument as openscad keeps it: a string as is, any other defined value as str() prints
-// it (import(file = 3) looks for "3"), "" for undef.
-std::string fileArgument(const Value* v) {
+// The folder that relative file names in a call at `loc` are relative to: the calling file's
+// (node locations name files relative to the main file's folder).
+std::filesystem::path callerDirectory(Evaluator& ev, const ast::Location& loc) {
+  std::filesystem::path dir = std::filesystem::path(loc.fileName()).parent_path();
+  if (dir.is_relative()) dir = std::filesystem::path(ev.log().mainDirectory()) / dir;
+  return dir.lexically_normal();
+}
+
+// A file argument as openscad keeps it: a string, or any other defined value as str() prints
+// it (import(file = 3) looks for "3"); "" for undef. The name is made relative to the calling
+// file's folder through its absolute form ("../here/a" in here/ is "a", an absolute name in a
+// folder below is relative too): the same file for the csg library, and the dump prints it
+// joined to the calling file's folder, i.e. relative to the main folder, as openscad does.
+std::string fileArgument(Evaluator& ev, const ast::Location& loc, const Value* v) {
   if (!v || v->isUndef()) return "";
-  return v->isString() ? v->str() : v->toString();
+  std::string name = v->isString() ? v->str() : v->toString();
+  if (name.empty()) return name;
+  std::filesystem::path dir = callerDirectory(ev, loc);
+  std::filesystem::path rel = (dir / name).lexically_normal().lexically_relative(dir);
+  return rel.empty() ? name : rel.string();
 }
 
 // openscad dumps the modification time of an imported file (whole seconds) as `timestamp`, 0
@@ -151,11 +166,7 @@ double fileTimestamp(Evaluator& ev, const ast::Location& loc, const std::string&
   if (name.empty()) return 0;
   namespace fs = std::filesystem;
   fs::path p(name);
-  if (p.is_relative()) {
-    fs::path dir = fs::path(loc.fileName()).parent_path();
-    if (dir.is_relative()) dir = fs::path(ev.log().mainDirectory()) / dir;
-    p = dir / p;
-  }
+  if (p.is_relative()) p = callerDirectory(ev, loc) / p;
   struct stat st;
   if (::stat(p.c_str(), &st) != 0) return 0;
   return double(st.st_mtime);
@@ -459,7 +470,7 @@ NodePtr importFile(Evaluator& ev, const Arguments& args, const char* deprecatedN
                      &inst.loc);
   Args a(ev, inst, args, {"file", "layer", "convexity", "origin", "scale"},
          {"width", "height", "filename", "center", "dpi", "id"});
-  std::string file = fileArgument(a.get("file"));
+  std::string file = fileArgument(ev, inst.loc, a.get("file"));
   const Value* layer = a.get("layer");
   auto n = node("import");
   n->params.emplace_back("file", Param::makeString(file));
@@ -495,7 +506,7 @@ NodePtr importDxf(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arg
 NodePtr surface(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                 const ContextPtr&) {
   Args a(ev, inst, args, {"file", "center", "convexity"}, {"invert"});
-  std::string file = fileArgument(a.get("file"));
+  std::string file = fileArgument(ev, inst.loc, a.get("file"));
   auto n = node("surface");
   n->params.emplace_back("file", Param::makeString(file));
   n->params.emplace_back("center", Param::makeBool(a.flag("center")));
@@ -753,16 +764,17 @@ NodePtr linearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const
   // The deprecated file form: a non-empty file name; the children are ignored.
   const Value* fv = a.get("file");
   bool fromFile = fv && fv->isString() && !fv->str().empty();
+  std::string file = fromFile ? fileArgument(ev, inst.loc, fv) : "";
   if (fromFile) {
     deprecateFileReading(ev, "linear_extrude");
     const Value* layer = a.get("layer");
-    n->params.emplace_back("file", Param::makeString(fv->str()));
+    n->params.emplace_back("file", Param::makeString(file));
     n->params.emplace_back("layer",
                            Param::makeString(layer && layer->isString() ? layer->str() : ""));
     double o[2] = {0, 0};
     if (const Value* v = a.get("origin")) numbers(*v, 2, o);
     n->params.emplace_back("origin", vec({o[0], o[1]}));
-    n->params.emplace_back("timestamp", Param::makeNumber(fileTimestamp(ev, inst.loc, fv->str())));
+    n->params.emplace_back("timestamp", Param::makeNumber(fileTimestamp(ev, inst.loc, file)));
   }
   // height: the named (or third positional) one, else a first positional number, else 100;
   // never below 0.
@@ -802,7 +814,7 @@ NodePtr rotateExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const
   Args a(ev, inst, args, {"file", "layer", "origin", "scale"}, {"angle", "convexity"});
   auto n = node("rotate_extrude");
   // The deprecated file form: any file value that prints non-empty; the children are ignored.
-  std::string file = fileArgument(a.get("file"));
+  std::string file = fileArgument(ev, inst.loc, a.get("file"));
   bool fromFile = !file.empty();
   if (fromFile) {
     deprecateFileReading(ev, "rotate_extrude");

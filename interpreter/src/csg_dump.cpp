@@ -76,8 +76,8 @@ bool readsFile(const std::string& name) {
 
 // openscad prints an imported file's name relative to the main file's folder. Node locations
 // name their file relative to that folder already, so a relative name is joined to the folder
-// of the calling file and normalized ("./a" and "lib/../a" print "a").
-// (An absolute name prints as given; openscad would print it relative to the main folder.)
+// of the calling file and normalized ("./a" and "lib/../a" print "a"). (builtin_modules
+// makes absolute names relative to the calling file's folder; one on another root stays.)
 std::string dumpFileName(const Node& n, const std::string& file) {
   namespace fs = std::filesystem;
   if (file.empty() || fs::path(file).is_absolute()) return file;
