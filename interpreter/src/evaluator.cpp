@@ -948,6 +948,8 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
         stackUnits_ += kBuiltinArgumentUnits;
         UnitsGuard units{stackUnits_, kBuiltinArgumentUnits};
         if (fn == lenFunction_ && e.args.size() == 1 && e.args[0].name.empty() && e.args[0].expr) {
+          if (const Value* p = lookupRef(*e.args[0].expr, c.get()))
+            if (p->isVector() || p->isString()) return Value(double(p->length()));
           Value v = eval(*e.args[0].expr, c);
           if (v.isVector() || v.isString()) return Value(double(v.length()));
           Arguments args{CallArgument{std::string(), std::move(v)}};

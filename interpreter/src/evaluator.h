@@ -217,7 +217,7 @@ class Evaluator {
   Value evalNode(const ast::Expr& e, const ContextPtr& c);
   /// The bound value of a plain (not `$`) variable reference, without copying it; null when
   /// `e` is not one or the variable is unbound (then eval() gives the warning).
-  const Value* lookupRef(const ast::Expr& e, const Context* c) {
+  __attribute__((always_inline)) const Value* lookupRef(const ast::Expr& e, const Context* c) {
     if (e.kind != ast::ExprKind::Identifier) return nullptr;
     Sym s = sym(e);
     if (dollar_[s]) return nullptr;
@@ -234,7 +234,8 @@ class Evaluator {
     return isLeaf(*e.operands[0]) && isLeaf(*e.operands[1]);
   }
   /// A number literal or a variable bound to a number, read without evaluating anything.
-  bool leafNumber(const ast::Expr& e, const Context* c, double& out) {
+  __attribute__((always_inline)) bool leafNumber(const ast::Expr& e, const Context* c,
+                                                 double& out) {
     if (e.kind == ast::ExprKind::Number) {
       out = e.number;
       return true;

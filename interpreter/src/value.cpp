@@ -2,6 +2,7 @@
 #include "value.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace scad {
@@ -15,9 +16,17 @@ struct StringPayload {
   size_t codePoints = 0;
   bool ascii = true;
   explicit StringPayload(std::string s) : text(std::move(s)) {
-    for (unsigned char c : text) {
-      if (c >= 0x80) ascii = false;
+    // Eight bytes at a time: strings built by repeated str() make this scan quadratic.
+    const char* p = text.data();
+    size_t n = text.size(), i = 0;
+    uint64_t any = 0;
+    for (; i + 8 <= n; i += 8) {
+      uint64_t w;
+      std::memcpy(&w, p + i, 8);
+      any |= w;
     }
+    for (; i < n; ++i) any |= static_cast<unsigned char>(p[i]);
+    ascii = (any & 0x8080808080808080ULL) == 0;
     codePoints = ascii ? text.size() : utf8Length(text);
   }
 };
