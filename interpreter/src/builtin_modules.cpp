@@ -755,6 +755,20 @@ constexpr char kGroup[] = "group";
 constexpr char kMinkowski[] = "minkowski";
 constexpr char kRender[] = "render";
 
+// The parameters of an extrusion's file form: file, layer, origin, (rotate_extrude: scale,)
+// timestamp.
+void addFileParams(Evaluator& ev, const ast::ModuleInstantiation& inst, const Args& a,
+                   const std::string& file, bool withScale, Node& n) {
+  const Value* layer = a.get("layer");
+  n.params.emplace_back("file", Param::makeString(file));
+  n.params.emplace_back("layer", Param::makeString(layer && layer->isString() ? layer->str() : ""));
+  double o[2] = {0, 0};
+  if (const Value* v = a.get("origin")) numbers(*v, 2, o);
+  n.params.emplace_back("origin", vec({o[0], o[1]}));
+  if (withScale) n.params.emplace_back("scale", Param::makeNumber(a.number("scale", 1)));
+  n.params.emplace_back("timestamp", Param::makeNumber(fileTimestamp(ev, inst.loc, file)));
+}
+
 NodePtr linearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                       const ContextPtr& ctx) {
   Args a(ev, inst, args,
@@ -767,14 +781,7 @@ NodePtr linearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const
   std::string file = fromFile ? fileArgument(ev, inst.loc, fv) : "";
   if (fromFile) {
     deprecateFileReading(ev, "linear_extrude");
-    const Value* layer = a.get("layer");
-    n->params.emplace_back("file", Param::makeString(file));
-    n->params.emplace_back("layer",
-                           Param::makeString(layer && layer->isString() ? layer->str() : ""));
-    double o[2] = {0, 0};
-    if (const Value* v = a.get("origin")) numbers(*v, 2, o);
-    n->params.emplace_back("origin", vec({o[0], o[1]}));
-    n->params.emplace_back("timestamp", Param::makeNumber(fileTimestamp(ev, inst.loc, file)));
+    addFileParams(ev, inst, a, file, false, *n);
   }
   // height: the named (or third positional) one, else a first positional number, else 100;
   // never below 0.
@@ -818,15 +825,7 @@ NodePtr rotateExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const
   bool fromFile = !file.empty();
   if (fromFile) {
     deprecateFileReading(ev, "rotate_extrude");
-    const Value* layer = a.get("layer");
-    n->params.emplace_back("file", Param::makeString(file));
-    n->params.emplace_back("layer",
-                           Param::makeString(layer && layer->isString() ? layer->str() : ""));
-    double o[2] = {0, 0};
-    if (const Value* v = a.get("origin")) numbers(*v, 2, o);
-    n->params.emplace_back("origin", vec({o[0], o[1]}));
-    n->params.emplace_back("scale", Param::makeNumber(a.number("scale", 1)));
-    n->params.emplace_back("timestamp", Param::makeNumber(fileTimestamp(ev, inst.loc, file)));
+    addFileParams(ev, inst, a, file, true, *n);
   }
   // angle: a number in (-360, 360]; anything else is a full turn.
   double angle = a.number("angle", 360);
