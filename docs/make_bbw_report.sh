@@ -46,7 +46,7 @@ for m in frame spot tyra bunny; do
   kkt=$(echo "$bbwline" | grep -o 'KKT residual [0-9.e+-]*' | head -1 || true)
   # uniqueness: the interior point path (then an active-set polish) must reach the same weights
   "$S" weights "$W/$m.mesh" --handles "$DATA/${m}_handles.txt" --qp-interior-point \
-    -o "$W/$m.ipm.txt" --format plain 2>/dev/null
+    --tolerance 1e-10 -o "$W/$m.ipm.txt" --format plain 2>/dev/null
   diff=$(paste -d' ' "$W/$m.bbw.txt" "$W/$m.ipm.txt" |
     awk '{ n = NF / 2; for (j = 1; j <= n; j++) { d = $j - $(j + n); if (d < 0) d = -d; if (d > m) m = d } }
          END { printf "%.2g", m + 0 }')
@@ -121,22 +121,22 @@ and picture below comes from that script.
 
 ## Timings (seconds; TetGen \`pq1.414Y\`, handles inserted)
 
-| model | vertices | tets | handles | tetrahedralize | nearest | linear | bbw | bbw solver | max abs diff vs interior point |
+| model | vertices | tets | handles | tetrahedralize | nearest | linear | bbw | bbw solver | max abs diff vs interior point (tol 1e-10) |
 |---|---|---|---|---|---|---|---|---|---|
 $rows
 (Each weight time is a whole \`scadform weights\` run on the saved tet mesh, including reading
 it. For scale: libigl's \`igl::bbw\` takes 5.8 s on spot, 39 s on bunny and 55 s on tyra on this
 kind of machine.)
 
-**Uniqueness.** The last column compares the default solve (damped primal-dual active set)
-with an independent path to the same minimizer (\`--qp-interior-point\`: interior point, then an
-active-set polish); both pass the per-row KKT test at 1e-8. Earlier, on tyra and bunny, they
-differed by 0.07 and 0.97: handle points a rounding error away from surface vertices of the
-simplified surfaces were inserted as separate vertices (edges of 1e-5, cotangent weights of
-8e6, an indefinite assembled Q) and the KKT test scaled every row by the largest one. Handles
-now take a nearby surface vertex (moving it onto the handle) or split an edge instead, caps and
-needles of simplified surfaces are flipped or collapsed, and the KKT residual is relative per
-row (\`bench/bbw/RESULTS.md\`).
+**Uniqueness.** The last column compares the default solve (damped primal-dual active set,
+KKT tolerance 1e-8) with an independent path to the same minimizer (\`--qp-interior-point\`:
+interior point, then an active-set polish) run at the stricter tolerance 1e-10 as the converged
+reference. Earlier, on tyra and bunny, two paths differed by 0.07 and 0.97: handle points a
+rounding error away from surface vertices of the simplified surfaces were inserted as separate
+vertices (edges of 1e-5, cotangent weights of 8e6, an indefinite assembled Q), and the KKT test
+scaled every row by the largest one. Handles now take a nearby surface vertex (moving it onto
+the handle) or split an edge instead, caps and needles of simplified surfaces are flipped or
+collapsed, and the KKT residual is relative per row (\`bench/bbw/RESULTS.md\`).
 
 ## Rest and deformed shapes
 

@@ -131,14 +131,25 @@ bool bbwWeights(const Eigen::MatrixXd& V, const Eigen::MatrixXi& T, const Handle
     int threads =
         opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());
     threads = std::max(1, std::min<int>(threads, static_cast<int>(h)));
+    // Longest first (the count of bound violations of the warm start predicts the work), so that
+    // one expensive handle does not start last and leave the other threads idle.
+    std::vector<int> order(h);
+    std::vector<Eigen::Index> violations(h, 0);
+    for (Eigen::Index j = 0; j < h; ++j) {
+      order[j] = static_cast<int>(j);
+      for (Eigen::Index k = 0; k < nf; ++k) violations[j] += X0(k, j) < 0.0 || X0(k, j) > 1.0;
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return violations[a] > violations[b]; });
     std::atomic<int> next(0);
     std::mutex mu;
     std::vector<BoxQPResult> results(h);
     auto worker = [&]() {
       std::unique_ptr<BoxQPSolver> solver;
       for (;;) {
-        const int j = next.fetch_add(1);
-        if (j >= h) break;
+        const int slot = next.fetch_add(1);
+        if (slot >= h) break;
+        const int j = order[slot];
         if (!solver) solver.reset(new BoxQPSolver(*shared));
         Eigen::VectorXd x = X0.col(j);
         const Eigen::VectorXd c = C.col(j);
