@@ -589,12 +589,12 @@ Value Evaluator::evalNode(const ast::Expr& e, const ContextPtr& c) {
       return unaryOp(e.op, eval(*e.operands[0], c), log_, e.loc);
     case K::Binary: {
       if (e.op == ast::Op::And) {
-        if (!eval(*e.operands[0], c).toBool()) return Value(false);
-        return Value(eval(*e.operands[1], c).toBool());
+        if (!evalCondition(*e.operands[0], c)) return Value(false);
+        return Value(evalCondition(*e.operands[1], c));
       }
       if (e.op == ast::Op::Or) {
-        if (eval(*e.operands[0], c).toBool()) return Value(true);
-        return Value(eval(*e.operands[1], c).toBool());
+        if (evalCondition(*e.operands[0], c)) return Value(true);
+        return Value(evalCondition(*e.operands[1], c));
       }
       if (leafOperands(e)) {
         double x, y;
@@ -923,7 +923,16 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
   const ast::Expr& callee = *e.operands[0];
   if (callee.kind == ast::ExprKind::Identifier) {
     Sym s = sym(callee);
-    if (maybeVariable(s)) {
+    if (maybeVariable(s) && !dollar_[s]) {
+      // The function value stays in its binding for the whole call (bindings are not
+      // rebound while an expression that reads them is being evaluated).
+      const Value* var = lookupRef(callee, c.get());
+      if (var && var->isFunction()) {
+        const FunctionValue& f = var->function();
+        return callFunction(callee.text, s, f.literal->args, f.literal->operands[0].get(),
+                            f.closure, e, c, e.loc);
+      }
+    } else if (maybeVariable(s)) {
       Value var = lookupVariable(s, *c, callee.loc, true);
       if (var.isFunction()) {
         const FunctionValue& f = var.function();
