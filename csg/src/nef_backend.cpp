@@ -43,19 +43,15 @@ double signedVolume(const std::vector<Vec3>& v, const std::vector<std::array<int
 
 using DoublePoint = CGAL::Simple_cartesian<double>::Point_3;
 
-/// Constrained Delaunay triangulation (in doubles, projected along the facet normal) of one
-/// simple facet polygon, appended to `tris` with the polygon's orientation. False when the
-/// polygon is degenerate in doubles (the caller then uses CGAL's exact triangulation).
-bool triangulateFacet(const std::vector<DoublePoint>& pts, const std::vector<std::size_t>& corners,
-                      std::vector<std::vector<std::size_t>>* tris) {
-  // Corners that round to the same double become one vertex of the exported mesh anyway.
-  std::vector<std::size_t> pg;
-  for (std::size_t k : corners) {
-    if (pg.empty() || pts[pg.back()] != pts[k]) pg.push_back(k);
-  }
-  while (pg.size() > 1 && pts[pg.front()] == pts[pg.back()]) pg.pop_back();
-  if (pg.size() < 3) return true;  // collapsed to a segment: no area to export
-  using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+/// Constrained Delaunay triangulation (in doubles, projected along the facet's normal) of a
+/// planar facet given as boundary cycles (an outer one and holes), appended to `tris`, each
+/// triangle turned to face along `want`. False when the facet is degenerate in doubles (a
+/// pinched boundary after rounding); the caller then uses CGAL's exact triangulation.
+bool triangulateCycles(const std::vector<DoublePoint>& pts,
+                       const std::vector<std::vector<std::size_t>>& cycles,
+                       const CGAL::Epick::Vector_3& want,
+                       std::vector<std::vector<std::size_t>>* tris) {
+  using EK = CGAL::Epick;
   using PT = CGAL::Projection_traits_3<EK>;
   using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, PT>;
   using Fbi = CGAL::Triangulation_face_base_with_info_2<int, PT>;
@@ -63,26 +59,66 @@ bool triangulateFacet(const std::vector<DoublePoint>& pts, const std::vector<std
   using TDS = CGAL::Triangulation_data_structure_2<Vb, Fb>;
   using CDT =
       CGAL::Constrained_Delaunay_triangulation_2<PT, TDS, CGAL::No_constraint_intersection_tag>;
-  size_t m = pg.size();
+  // Corners that round to the same double become one vertex of the exported mesh anyway.
+  std::vector<std::vector<std::size_t>> loops;
+  size_t total = 0;
+  for (const auto& c : cycles) {
+    std::vector<std::size_t> pg;
+    for (std::size_t k : c) {
+      if (pg.empty() || pts[pg.back()] != pts[k]) pg.push_back(k);
+    }
+    while (pg.size() > 1 && pts[pg.front()] == pts[pg.back()]) pg.pop_back();
+    if (pg.size() < 3) continue;  // collapsed to a segment: no area
+    total += pg.size();
+    loops.push_back(std::move(pg));
+  }
+  if (loops.empty()) return true;
+  if (loops.size() != cycles.size()) return false;  // a hole without its outline
+  if (loops.size() == 1 && loops[0].size() == 3) {
+    std::vector<std::size_t> t = loops[0];
+    const auto &p0 = pts[t[0]], &p1 = pts[t[1]], &p2 = pts[t[2]];
+    if (CGAL::cross_product(p1 - p0, p2 - p0) *
+            CGAL::Simple_cartesian<double>::Vector_3(want.x(), want.y(), want.z()) <
+        0)
+      std::swap(t[1], t[2]);
+    tris->push_back(std::move(t));
+    return true;
+  }
   EK::Vector_3 n(0, 0, 0);
-  for (size_t i = 0; i < m; ++i) {
-    const auto &a = pts[pg[i]], &b = pts[pg[(i + 1) % m]];
-    n = n + EK::Vector_3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
-                         (a.x() - b.x()) * (a.y() + b.y()));
+  for (const auto& pg : loops) {
+    size_t m = pg.size();
+    for (size_t i = 0; i < m; ++i) {
+      const auto &a = pts[pg[i]], &b = pts[pg[(i + 1) % m]];
+      n = n + EK::Vector_3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+                           (a.x() - b.x()) * (a.y() + b.y()));
+    }
   }
   if (n == EK::Vector_3(0, 0, 0)) return false;
+  size_t before = tris->size();
+  bool pinched = false;
   try {
     CDT cdt{PT(n)};
-    std::vector<CDT::Vertex_handle> vh;
-    for (std::size_t k : pg) {
-      auto v = cdt.insert(EK::Point_3(pts[k].x(), pts[k].y(), pts[k].z()));
-      if (v->info() != 0 && v->info() != k + 1) return false;  // a pinched polygon
-      v->info() = k + 1;
-      vh.push_back(v);
+    std::vector<std::vector<CDT::Vertex_handle>> vh(loops.size());
+    for (size_t l = 0; l < loops.size(); ++l) {
+      for (std::size_t k : loops[l]) {
+        auto v = cdt.insert(EK::Point_3(pts[k].x(), pts[k].y(), pts[k].z()));
+        if (v->info() != 0) {
+          // A corner visited twice (a pinched facet, or two corners that round together):
+          // one vertex; checked by area below instead of by triangle count.
+          pinched = true;
+          --total;
+        } else {
+          v->info() = k + 1;
+        }
+        vh[l].push_back(v);
+      }
     }
-    if (cdt.number_of_vertices() != m) return false;
-    for (size_t i = 0; i < m; ++i) cdt.insert_constraint(vh[i], vh[(i + 1) % m]);
-    if (cdt.number_of_vertices() != m) return false;
+    if (cdt.number_of_vertices() != total) return false;
+    for (const auto& loop : vh) {
+      for (size_t i = 0; i < loop.size(); ++i)
+        cdt.insert_constraint(loop[i], loop[(i + 1) % loop.size()]);
+    }
+    if (cdt.number_of_vertices() != total) return false;
     // Inside = odd number of constraint crossings from the infinite face.
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
     std::vector<std::pair<CDT::Face_handle, int>> stack{{cdt.infinite_face(), 0}};
@@ -96,27 +132,101 @@ bool triangulateFacet(const std::vector<DoublePoint>& pts, const std::vector<std
         if (g->info() == -1) stack.push_back({g, cdt.is_constrained({f, i}) ? depth + 1 : depth});
       }
     }
-    size_t before = tris->size();
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
       if (f->info() % 2 == 0) continue;
       std::vector<std::size_t> t{f->vertex(0)->info() - 1, f->vertex(1)->info() - 1,
                                  f->vertex(2)->info() - 1};
-      // Keep the polygon's orientation (its Newell normal `n`).
       const auto &p0 = pts[t[0]], &p1 = pts[t[1]], &p2 = pts[t[2]];
       EK::Vector_3 tn =
           CGAL::cross_product(EK::Vector_3(p1.x() - p0.x(), p1.y() - p0.y(), p1.z() - p0.z()),
                               EK::Vector_3(p2.x() - p0.x(), p2.y() - p0.y(), p2.z() - p0.z()));
-      if (tn * n < 0) std::swap(t[1], t[2]);
+      if (tn * want < 0) std::swap(t[1], t[2]);
       tris->push_back(std::move(t));
     }
-    if (tris->size() - before != m - 2) {
+  } catch (...) {
+    tris->resize(before);
+    return false;
+  }
+  if (pinched) {
+    // The triangles must cover the facet's area exactly once (up to rounding).
+    auto area = [&](const std::vector<std::size_t>& loop) {
+      double a = 0;
+      for (size_t i = 0; i < loop.size(); ++i) {
+        const auto &p = pts[loop[i]], &q = pts[loop[(i + 1) % loop.size()]];
+        EK::Vector_3 c((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()),
+                       (p.x() - q.x()) * (p.y() + q.y()));
+        a += c * want;
+      }
+      return a / 2;
+    };
+    double facet = 0, covered = 0, scale = 0;
+    for (const auto& loop : loops) facet += area(loop);
+    for (size_t i = before; i < tris->size(); ++i) {
+      double a = area((*tris)[i]);
+      covered += a;
+      scale += std::fabs(a);
+    }
+    if (!(std::fabs(facet - covered) <= 1e-9 * scale) ||
+        !(std::fabs(covered - scale) <= 1e-9 * scale)) {
       tris->resize(before);
       return false;
     }
-  } catch (...) {
+    return true;
+  }
+  // A polygon with V corners and H holes has V + 2H - 2 triangles.
+  if (tris->size() - before != total + 2 * (loops.size() - 1) - 2) {
+    tris->resize(before);
     return false;
   }
   return true;
+}
+
+/// The facets of one shell as boundary cycles of vertex indices into `pts`, with the
+/// direction each facet must face (CGAL's convention in convert_nef_polyhedron_to_polygon_mesh:
+/// a halffacet seen from the shell's volume, its twin's cycles, reversed when unmarked).
+struct ShellFacets {
+  std::vector<DoublePoint> pts;
+  std::vector<std::vector<std::vector<std::size_t>>> facets;
+  std::vector<CGAL::Epick::Vector_3> normals;
+};
+
+void collectShellFacets(const Nef& nef, Nef::Shell_entry_const_iterator shell, ShellFacets* out) {
+  struct Visitor {
+    ShellFacets* out;
+    std::map<Nef::Vertex_const_handle, std::size_t> index;
+    std::size_t id(Nef::Vertex_const_handle v) {
+      auto it = index.find(v);
+      if (it != index.end()) return it->second;
+      out->pts.emplace_back(CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()),
+                            CGAL::to_double(v->point().z()));
+      return index.emplace(v, out->pts.size() - 1).first->second;
+    }
+    void visit(Nef::Halffacet_const_handle opposite) {
+      bool marked = opposite->incident_volume()->mark();
+      Nef::Halffacet_const_handle f = opposite->twin();
+      std::vector<std::vector<std::size_t>> cycles;
+      for (auto fc = f->facet_cycles_begin(); fc != f->facet_cycles_end(); ++fc) {
+        if (!fc.is_shalfedge()) continue;
+        Nef::SHalfedge_const_handle se(fc);
+        Nef::SHalfedge_around_facet_const_circulator h(se), end(h);
+        std::vector<std::size_t> cycle;
+        CGAL_For_all(h, end) cycle.push_back(id(h->source()->center_vertex()));
+        if (!marked) std::reverse(cycle.begin(), cycle.end());
+        cycles.push_back(std::move(cycle));
+      }
+      auto v = opposite->plane().orthogonal_vector();
+      CGAL::Epick::Vector_3 n(CGAL::to_double(v.x()), CGAL::to_double(v.y()),
+                              CGAL::to_double(v.z()));
+      out->facets.push_back(std::move(cycles));
+      out->normals.push_back(marked ? -n : n);
+    }
+    void visit(Nef::Vertex_const_handle) {}
+    void visit(Nef::Halfedge_const_handle) {}
+    void visit(Nef::SHalfedge_const_handle) {}
+    void visit(Nef::SHalfloop_const_handle) {}
+    void visit(Nef::SFace_const_handle) {}
+  } visitor{out, {}};
+  nef.visit_shell_objects(Nef::SFace_const_handle(shell), visitor);
 }
 
 class NefBackend : public Backend {
@@ -272,25 +382,18 @@ void nefToTriangles(const Nef& nef, std::vector<Vec3>* vertices,
       // exported precision; CGAL's exact constrained triangulation cost a fifth of the
       // render on curved models). Facets with holes, and any facet the double triangulation
       // cannot take (pinched after rounding), go through CGAL's exact triangulation.
-      CGAL::nef_to_pm::collect_polygon_mesh_info(pts, polys, nef, shell, conv, false);
-      std::vector<std::vector<std::size_t>> tris;
+      ShellFacets sf;
+      collectShellFacets(nef, shell, &sf);
+      pts = std::move(sf.pts);
       bool exact = false;
-      for (const auto& pg : polys) {
-        if (pg.size() == 3) {
-          tris.push_back(pg);
-          continue;
-        }
-        if (!triangulateFacet(pts, pg, &tris)) {
-          exact = true;
-          break;
-        }
+      for (size_t i = 0; i < sf.facets.size() && !exact; ++i) {
+        if (!triangulateCycles(pts, sf.facets[i], sf.normals[i], &polys)) exact = true;
       }
       if (exact) {
         pts.clear();
-        tris.clear();
-        CGAL::nef_to_pm::collect_polygon_mesh_info(pts, tris, nef, shell, conv, true);
+        polys.clear();
+        CGAL::nef_to_pm::collect_polygon_mesh_info(pts, polys, nef, shell, conv, true);
       }
-      polys.swap(tris);
       size_t first = triangles->size();
       std::vector<int> remap(pts.size());
       for (size_t i = 0; i < pts.size(); ++i) {
