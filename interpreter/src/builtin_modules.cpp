@@ -61,8 +61,16 @@ class Args {
        std::initializer_list<const char*> positional, std::initializer_list<const char*> named)
       : Args(args, positional) {
     size_t unnamed = 0;
+    std::vector<std::string> supplied;  // parameters given so far (the last value wins)
+    auto seen = [&](const std::string& name) {
+      for (const std::string& x : supplied)
+        if (x == name) return true;
+      supplied.push_back(name);
+      return false;
+    };
     for (const CallArgument& a : args) {
       if (a.name.empty()) {
+        if (unnamed < positional.size()) seen(positional.begin()[unnamed]);
         ++unnamed;
         continue;
       }
@@ -72,7 +80,10 @@ class Args {
         if (a.name == p) known = true;
       for (const char* p : named)
         if (a.name == p) known = true;
-      if (!known) ev.log().warning("variable " + a.name + " not specified as parameter", inst.loc);
+      if (!known)
+        ev.log().warning("variable " + a.name + " not specified as parameter", inst.loc);
+      else if (seen(a.name))
+        ev.log().warning("argument " + a.name + " supplied more than once", inst.loc);
     }
     if (unnamed > positional.size())
       ev.log().warning("Too many unnamed arguments supplied", inst.loc);
@@ -469,8 +480,15 @@ NodePtr importFile(Evaluator& ev, const Arguments& args, const char* deprecatedN
                          "() module will be removed in future releases. Use import() instead.",
                      &inst.loc);
   Args a(ev, inst, args, {"file", "layer", "convexity", "origin", "scale"},
-         {"width", "height", "filename", "center", "dpi", "id"});
-  std::string file = fileArgument(ev, inst.loc, a.get("file"));
+         {"width", "height", "filename", "center", "dpi"});
+  const Value* fv = a.get("file");
+  if (const Value* old = a.get("filename")) {
+    // The old name: DEPRECATED once per run, used when file is not given.
+    if (ev.log().firstTime("import filename"))
+      ev.log().message(Severity::Deprecated, "filename= is deprecated. Please use file=");
+    if (!fv) fv = old;
+  }
+  std::string file = fileArgument(ev, inst.loc, fv);
   const Value* layer = a.get("layer");
   auto n = node("import");
   n->params.emplace_back("file", Param::makeString(file));
@@ -1065,6 +1083,8 @@ NodePtr color(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
       auto it = colorTable().find(name);
       if (parseHexColor(name, rgba)) {
         // "#rgb", "#rgba", "#rrggbb", "#rrggbbaa"
+      } else if (name == "transparent") {
+        rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
       } else if (it != colorTable().end()) {
         rgba[0] = double((it->second >> 16) & 0xFF) / 255.0;
         rgba[1] = double((it->second >> 8) & 0xFF) / 255.0;
