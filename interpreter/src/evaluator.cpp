@@ -517,7 +517,31 @@ bool Evaluator::evalCondition(const ast::Expr& e, const ContextPtr& c) {
         numericCompare(e.op, x, y, r))
       return r;
   }
+  if (e.kind == ast::ExprKind::Binary && e.op >= ast::Op::Or && e.op <= ast::Op::GreaterEqual)
+    return evalBinaryCondition(e, c);
   return eval(e, c).toBool();
+}
+
+bool Evaluator::evalBinaryCondition(const ast::Expr& e, const ContextPtr& c) {
+  // What evalNode does for these operators, followed by toBool(), without the Value between.
+  struct Depth {
+    int& d;
+    ~Depth() { --d; }
+  } depth{++exprDepth_};
+  if (exprDepth_ > kMaxExprDepth) {
+    exprDepth_ = 0;
+    log_.message(Severity::Error, "Expression nested too deeply", &e.loc);
+    throw EvalError{};
+  }
+  if (e.op == ast::Op::Or)
+    return evalCondition(*e.operands[0], c) || evalCondition(*e.operands[1], c);
+  if (e.op == ast::Op::And)
+    return evalCondition(*e.operands[0], c) && evalCondition(*e.operands[1], c);
+  Value a = eval(*e.operands[0], c);
+  Value b = eval(*e.operands[1], c);
+  bool r;
+  if (a.isNumber() && b.isNumber() && numericCompare(e.op, a.toDouble(), b.toDouble(), r)) return r;
+  return binaryOp(e.op, a, b, log_, e.loc).toBool();
 }
 
 Value Evaluator::evalNode(const ast::Expr& e, const ContextPtr& c) {

@@ -249,6 +249,8 @@ class Evaluator {
   }
   /// eval(e, c).toBool(), without making Values for comparisons of two numeric leaves.
   bool evalCondition(const ast::Expr& e, const ContextPtr& c);
+  /// evalCondition of a comparison, && or || (kept out of line: evalCondition stays small).
+  __attribute__((noinline)) bool evalBinaryCondition(const ast::Expr& e, const ContextPtr& c);
   /// Argument lists for builtin calls, reused (a call does not allocate one).
   std::vector<Arguments> argumentPool_;
   Arguments takeArguments() {
