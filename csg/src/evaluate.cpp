@@ -169,7 +169,8 @@ PolyMesh transformMesh(const PolyMesh& in, const Mat4& m) {
 }
 
 /// World bounds of a part: the box corners through each transform in turn (a conservative
-/// box), widened by a relative 1e-9 so rounding never makes touching parts look disjoint.
+/// box), widened by a relative 1e-9 and by kGridGap, so neither rounding nor the grid the
+/// Nef backend puts vertices on can make touching parts look disjoint.
 BBox3 partBox(Evaluator& ev, const Part& p) {
   BBox3 b = bboxOf(ev, p.g);
   if (b.empty) return b;
@@ -184,7 +185,7 @@ BBox3 partBox(Evaluator& ev, const Part& p) {
     b = t;
   }
   for (int k = 0; k < 3; ++k) {
-    double slack = 1e-9 * (std::fabs(b.min[k]) + std::fabs(b.max[k]) + 1);
+    double slack = 1e-9 * (std::fabs(b.min[k]) + std::fabs(b.max[k]) + 1) + kGridGap;
     b.min[k] -= slack;
     b.max[k] += slack;
   }
@@ -217,9 +218,10 @@ Geometry materialize(Evaluator& ev, const Part& p) {
 }
 
 /// True when a plane with a clear gap separates two polygon soups: the candidate directions
-/// are the faces' normals; the gap must exceed 1e-9 of the coordinates' magnitude, far above
-/// the rounding of the dot products, so "separated" soups share no point and their
-/// concatenation is exactly their union. (A sufficient test; big pairs are not tried.)
+/// are the faces' normals; the gap must exceed 1e-9 of the coordinates' magnitude (far above
+/// the rounding of the dot products) plus twice kGridGap (the Nef backend's grid), so
+/// "separated" soups share no point and their concatenation is exactly their union. (A
+/// sufficient test; big pairs are not tried.)
 bool separated(const PolyMesh& a, const PolyMesh& b) {
   size_t va = 0, vb = 0;
   for (const auto& f : a.faces) va += f.size();
@@ -259,7 +261,7 @@ bool separated(const PolyMesh& a, const PolyMesh& b) {
       double alo, ahi, blo, bhi;
       range(a, n, &alo, &ahi);
       range(b, n, &blo, &bhi);
-      double gap = 1e-9 * (scale + 1);
+      double gap = 1e-9 * (scale + 1) + 2 * kGridGap;
       if (blo > ahi + gap || alo > bhi + gap) return true;
     }
   }

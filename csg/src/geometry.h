@@ -122,6 +122,13 @@ class Backend {
   virtual size_t facetCount(const SolidPtr& s) = 0;
 };
 
+/// Polygon soups enter the Nef backend with their coordinates on a grid of 1/kGridScale
+/// units, as in OpenSCAD 2021.01 (nef_backend.cpp, snapToGrid); a vertex moves by less than
+/// kGridScale^-1 per axis. Code that relies on a gap surviving the conversion (concatenating
+/// disjoint soups) keeps gaps wider than kGridGap.
+constexpr double kGridScale = 1048576.0;  // 2^20
+constexpr double kGridGap = 4.0 / kGridScale;
+
 /// The Nef_polyhedron_3 backend over an exact kernel.
 std::unique_ptr<Backend> makeNefBackend();
 

@@ -2,6 +2,7 @@
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polyhedron_3.h>
 #include <CGAL/Projection_traits_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -20,7 +21,7 @@ namespace csg {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 using ExactPoint = ExactKernel::Point_3;
-using ExactMesh = CGAL::Surface_mesh<ExactPoint>;
+using ExactMesh = CGAL::Polyhedron_3<ExactKernel>;
 
 namespace {
 
@@ -229,6 +230,20 @@ void collectShellFacets(const Nef& nef, Nef::Shell_entry_const_iterator shell, S
   nef.visit_shell_objects(Nef::SFace_const_handle(shell), visitor);
 }
 
+/// OpenSCAD 2021.01 moves every vertex of a polygon soup onto a grid of 2^-20 units
+/// (truncating towards zero) when it turns the soup into a Nef polyhedron; measured: a
+/// vertex at x = 129453.9 * 2^-20 comes out at 129453 * 2^-20, at -129453.9 * 2^-20 at
+/// -129453 * 2^-20. Doing the same keeps the results alike and the exact numbers short
+/// (GMP's multi-limb GCDs were the bulk of the boolean time).
+Vec3 snapToGrid(const Vec3& v) {
+  Vec3 out;
+  for (int i = 0; i < 3; ++i) {
+    double scaled = v[i] * kGridScale;
+    out[i] = std::fabs(scaled) < 9e15 ? std::trunc(scaled) / kGridScale : v[i];
+  }
+  return out;
+}
+
 class NefBackend : public Backend {
  public:
   SolidPtr fromMesh(const PolyMesh& mesh, std::string* error) override {
@@ -244,7 +259,9 @@ class NefBackend : public Backend {
       }
       return it->second;
     };
-    for (const auto& face : mesh.faces) {
+    for (const auto& rawFace : mesh.faces) {
+      std::vector<Vec3> face = rawFace;
+      for (auto& v : face) v = snapToGrid(v);
       // Exactly planar polygons go in whole (as openscad builds its Nef polyhedra): every
       // extra triangle edge is work for each later boolean. Others are triangulated.
       if (face.size() > 3) {
