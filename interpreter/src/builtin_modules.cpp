@@ -183,8 +183,9 @@ double fileTimestamp(Evaluator& ev, const ast::Location& loc, const std::string&
   return double(st.st_mtime);
 }
 
-// The extrusions' convexity: a whole number; anything below 1 (or not a number) is the default.
-double extrudeConvexity(const Value* v, double dflt) {
+// The convexity of primitives, imports and extrusions: a whole number; anything below 1 (or
+// not a number) is the default.
+double wholeConvexity(const Value* v, double dflt) {
   double d;
   if (!v || !v->getDouble(d) || !(d >= 1) || d > 2147483647.0) return dflt;
   return std::trunc(d);
@@ -310,7 +311,7 @@ NodePtr polyhedron(Evaluator& ev, const ast::ModuleInstantiation& inst, const Ar
   }
   n->params.emplace_back("points", pts ? toParam(*pts) : Param());
   n->params.emplace_back("faces", faces ? toParam(*faces) : Param());
-  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
+  n->params.emplace_back("convexity", Param::makeNumber(wholeConvexity(a.get("convexity"), 1)));
   return n;
 }
 
@@ -358,7 +359,7 @@ NodePtr polygon(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argum
   const Value* paths = a.get("paths");
   n->params.emplace_back("points", pts ? toParam(*pts) : Param());
   n->params.emplace_back("paths", paths ? toParam(*paths) : Param());
-  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
+  n->params.emplace_back("convexity", Param::makeNumber(wholeConvexity(a.get("convexity"), 1)));
   return n;
 }
 
@@ -498,7 +499,7 @@ NodePtr importFile(Evaluator& ev, const Arguments& args, const char* deprecatedN
   if (const Value* v = a.get("origin")) numbers(*v, 2, o);
   n->params.emplace_back("origin", vec({o[0], o[1]}));
   n->params.emplace_back("scale", Param::makeNumber(a.number("scale", 1)));
-  n->params.emplace_back("convexity", Param::makeNumber(a.number("convexity", 1)));
+  n->params.emplace_back("convexity", Param::makeNumber(wholeConvexity(a.get("convexity"), 1)));
   addFragments(ev, *n);
   n->params.emplace_back("timestamp", Param::makeNumber(fileTimestamp(ev, inst.loc, file)));
   return n;
@@ -810,7 +811,7 @@ NodePtr linearExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const
   }
   n->params.emplace_back("height", Param::makeNumber(std::max(height, 0.0)));
   n->params.emplace_back("center", Param::makeBool(a.flag("center")));
-  n->params.emplace_back("convexity", Param::makeNumber(extrudeConvexity(a.get("convexity"), 1)));
+  n->params.emplace_back("convexity", Param::makeNumber(wholeConvexity(a.get("convexity"), 1)));
   double twist = 0;
   if (const Value* t = a.get("twist")) t->getDouble(twist);
   if (twist != 0) n->params.emplace_back("twist", Param::makeNumber(twist));
@@ -849,7 +850,7 @@ NodePtr rotateExtrude(Evaluator& ev, const ast::ModuleInstantiation& inst, const
   double angle = a.number("angle", 360);
   if (!(angle > -360 && angle <= 360)) angle = 360;
   n->params.emplace_back("angle", Param::makeNumber(angle));
-  n->params.emplace_back("convexity", Param::makeNumber(extrudeConvexity(a.get("convexity"), 2)));
+  n->params.emplace_back("convexity", Param::makeNumber(wholeConvexity(a.get("convexity"), 2)));
   addFragments(ev, *n);
   if (fromFile) return n;
   return withChildren(n, ev, inst, ctx);

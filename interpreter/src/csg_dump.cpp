@@ -28,7 +28,8 @@ void appendDumpNumber(std::string& out, double d) {
 }
 
 // How a parameter's values print. By default strings are quoted with escapes and numbers
-// print as a stream prints them. text()'s strings print as they are between quotes; polygon
+// print as a stream prints them; multmatrix's matrix prints in the echo format ("1e-7", no
+// "-0"). text()'s strings print as they are between quotes; polygon
 // and polyhedron point and face lists, which openscad keeps as the values given, print like
 // that and with numbers in the echo format ("1e-7"). resize prints its vectors without spaces.
 struct Style {
@@ -115,7 +116,7 @@ void dumpNode(std::string& out, const Node& n, int depth, bool root = false) {
       Style style;
       style.compact = n.name == "resize";
       style.rawStrings = n.name == "text" || (givenLists && key != "convexity");
-      style.echoNumbers = givenLists && key != "convexity";
+      style.echoNumbers = (givenLists && key != "convexity") || n.name == "multmatrix";
       appendParam(out, value, style);
     }
   }

@@ -1,0 +1,10 @@
+scale([-0, 1, 1]) cube();
+color([1e-7, 0, 0]) cube();
+color([-0, 0, 0]) cube();
+multmatrix([[1e-7, 1e6, 1234567, 0]]) cube();
+polygon(points = [[0, 0], [1, 0], [0, 1]], convexity = -3);
+polygon(points = [[0, 0], [1, 0], [0, 1]], convexity = 0);
+render(convexity = 0) cube();
+import("data/tetra.stl", convexity = -2);
+import("data/tetra.stl", scale = 1e-7, origin = [1e-7, -0]);
+linear_extrude(height = 1, scale = [1e-7, 1]) square();

@@ -1,0 +1,17 @@
+cube(size = [1, 2, 3], center = true, $fn = 3);
+square([1, 2], center = true, foo = 2);
+polygon(points = [[0, 0], [1, 0], [0, 1]], paths = [[0, 1, 2]], convexity = 2.5);
+polyhedron(points = [[0, 0, 0]], faces = [[0]], convexity = -4);
+import("data/tetra.stl", convexity = 2.5);
+resize([1, 2, 3], convexity = 2.9) cube();
+projection(convexity = 1.5) cube();
+offset(r = 1e-7) square();
+offset(delta = 1e7) square();
+linear_extrude(height = 1e-7, twist = 1e7) square();
+rotate_extrude(angle = 1e-7) square();
+circle(r = 1e-10);
+sphere(r = 123456.7);
+text("a", size = 1e-7, spacing = 1e7);
+scale(1e-7) cube();
+translate([1e21, -1e-21, 0.1]) cube();
+cylinder(h = 1e21, r1 = 1e-5, r2 = 123456789);
