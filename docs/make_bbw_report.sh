@@ -53,6 +53,8 @@ for m in frame spot tyra bunny; do
   rows="$rows$row | ${iters:-?}, ${kkt:-?} | $diff |"$'\n'
 done
 
+load=$(cut -d' ' -f1-3 /proc/loadavg)
+
 # Question 3.1 (no bounds) and 3.2 (no normalization) on spot.
 "$S" weights "$W/spot.mesh" --handles "$DATA/spot_handles.txt" --no-bounds -o "$W/nb.txt" \
   --format plain 2>/dev/null
@@ -125,7 +127,8 @@ and picture below comes from that script.
 |---|---|---|---|---|---|---|---|---|---|
 $rows
 (Each weight time is a whole \`scadform weights\` run on the saved tet mesh, including reading
-it. For scale: libigl's \`igl::bbw\` takes 5.8 s on spot, 39 s on bunny and 55 s on tyra on this
+it, in wall seconds; load average when the timings were done: $load, so other processes shared
+the 2 cores and \`bench/bbw/RESULTS.md\` gives cpu seconds too. For scale: libigl's \`igl::bbw\` takes 5.8 s on spot, 39 s on bunny and 55 s on tyra on this
 kind of machine.)
 
 **Uniqueness.** The last column compares the default solve (damped primal-dual active set,
