@@ -156,6 +156,10 @@ std::filesystem::path callerDirectory(Evaluator& ev, const ast::Location& loc) {
   return dir.lexically_normal();
 }
 
+// A two-element vector: translate, scale and mirror quietly ignore one that holds something
+// other than numbers (openscad warns only about other values).
+bool isPair(const Value* v) { return v && v->isVector() && v->vec().size() == 2; }
+
 // A file argument as openscad keeps it: a string, or any other defined value as str() prints
 // it (import(file = 3) looks for "3"); "" for undef. The name is made relative to the calling
 // file's folder through its absolute form ("../here/a" in here/ is "a", an absolute name in a
@@ -250,10 +254,12 @@ NodePtr cube(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argument
                            ", ...) parameter to a number or a vec3 of numbers",
                        inst.loc);
     double d;
-    if (v->getDouble(d))
+    if (v->getDouble(d)) {
       s[0] = s[1] = s[2] = d;
-    else if (allNumbers(*v, 3))
-      numbers(*v, 3, s);
+    } else if (v->isVector() && v->vec().size() == 3) {
+      // Read in order up to the first element that is no number: [2, undef, 3] is [2, 1, 1].
+      for (size_t i = 0; i < 3 && v->vec()[i].getDouble(d); ++i) s[i] = d;
+    }
   }
   auto n = node("cube");
   n->params.emplace_back("size", vec({s[0], s[1], s[2]}));
@@ -544,7 +550,7 @@ NodePtr translate(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arg
   const Value* x = a.get("v");
   if (x && (allNumbers(*x, 3) || allNumbers(*x, 2))) {
     for (size_t i = 0; i < x->vec().size(); ++i) x->vec()[i].getDouble(m[i][3]);
-  } else {
+  } else if (!isPair(x)) {
     ev.log().warning("Unable to convert translate(" + (x ? x->toEchoString() : "undef") +
                          ") parameter to a vec3 or vec2 of numbers",
                      inst.loc);
@@ -638,7 +644,7 @@ NodePtr scale(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
     s[0] = s[1] = s[2] = d;
   } else if (v && (allNumbers(*v, 3) || allNumbers(*v, 2))) {
     for (size_t i = 0; i < v->vec().size(); ++i) v->vec()[i].getDouble(s[i]);
-  } else {
+  } else if (!isPair(v)) {
     ev.log().warning("Unable to convert scale(" + (v ? v->toEchoString() : "undef") +
                          ") parameter to a number, a vec3 or vec2 of numbers or a number",
                      inst.loc);
@@ -657,7 +663,7 @@ NodePtr mirror(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argume
   if (mv && (allNumbers(*mv, 3) || allNumbers(*mv, 2))) {
     v[0] = 0;
     for (size_t i = 0; i < mv->vec().size(); ++i) mv->vec()[i].getDouble(v[i]);
-  } else {
+  } else if (!isPair(mv)) {
     ev.log().warning("Unable to convert mirror(" + (mv ? mv->toEchoString() : "undef") +
                          ") parameter to a vec3 or vec2 of numbers",
                      inst.loc);

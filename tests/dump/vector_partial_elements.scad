@@ -1,0 +1,16 @@
+translate([undef, 1]) cube();
+translate([1, undef, 3]) cube();
+translate(["a", 1]) cube();
+translate([1, 2, undef]) cube();
+cube([1, undef, 2]);
+cube([undef, 2, 3]);
+cube([1, "a", 3]);
+scale([undef, 2]) cube();
+mirror([undef, 1]) cube();
+square([undef, 2]);
+cube([2, undef, 3]);
+square([2, undef]);
+translate([1, undef]) cube();
+mirror([1, "a"]) cube();
+scale([2, "a"]) cube();
+mirror(["a", 1, 0]) cube();
