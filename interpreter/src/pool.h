@@ -20,9 +20,18 @@ struct FreeBlock {
   FreeBlock* next;
 };
 
+/// Set once this thread's lists are gone (thread exit): blocks freed later, e.g. by static
+/// destructors, go straight back to the general allocator. (A trivial thread_local: it stays
+/// readable after the thread's other thread_locals are destroyed.)
+inline bool& listsGone() {
+  thread_local bool gone = false;
+  return gone;
+}
+
 struct ThreadLists {
   FreeBlock* heads[kClasses + 1] = {};
   ~ThreadLists() {
+    listsGone() = true;
     for (FreeBlock*& head : heads)
       while (head) {
         FreeBlock* next = head->next;
@@ -38,7 +47,7 @@ inline ThreadLists& lists() {
 }
 
 inline void* allocate(size_t size) {
-  if (size > kMaxPooled) return ::operator new(size);
+  if (size > kMaxPooled || listsGone()) return ::operator new(size);
   size_t c = (size + kGranule - 1) / kGranule;
   FreeBlock*& head = lists().heads[c];
   if (FreeBlock* b = head) {
@@ -49,7 +58,7 @@ inline void* allocate(size_t size) {
 }
 
 inline void release(void* p, size_t size) {
-  if (size > kMaxPooled) {
+  if (size > kMaxPooled || listsGone()) {
     ::operator delete(p);
     return;
   }
