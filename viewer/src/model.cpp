@@ -95,10 +95,12 @@ bool loadModel(const std::string& path, const std::vector<std::string>& defines,
   } else if (endsWith(path, ".stl") || endsWith(path, ".off") || endsWith(path, ".obj")) {
     if (!deform::readSurface(path, surface, error)) return false;
   }
-  // A refined mesh first; TetGen 1.5 can fail on some inputs without its Y switch (and the
-  // simplification of a large surface can fail), so fall back to the pipeline's defaults.
+  // A coarse surface (a bar, a plate) gets a refined mesh first, or TetGen's defaults would give
+  // it a handful of vertices; a dense surface already makes enough tets (refining tyra gave
+  // 40,000 vertices and minutes of BBW). TetGen 1.5 can fail on some inputs without its Y
+  // switch (and the simplification of a large surface can fail), so fall back to the defaults.
   std::vector<deform::TetgenOptions> attempts(1);
-  if (surface.V.rows() > 0) {
+  if (surface.V.rows() > 0 && surface.V.rows() < kRefineBelowVertices) {
     attempts.insert(attempts.begin(), deform::TetgenOptions());
     attempts.front().switches = refinedSwitches(surface.V);
   }

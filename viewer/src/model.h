@@ -32,6 +32,8 @@ struct Model {
 /// weights are smooth, without TetGen's Y (which, in TetGen 1.5, also stops interior refinement
 /// of a surface as coarse as a cube's), and with the `handles` positions inserted as vertices.
 constexpr double kTargetTets = 3000;
+/// Only surfaces with fewer vertices than this are refined with that bound.
+constexpr int kRefineBelowVertices = 2000;
 bool loadModel(const std::string& path, const std::vector<std::string>& defines,
                const deform::Handles& handles, Model& model, std::vector<ConsoleLine>& console,
                std::string& error);
