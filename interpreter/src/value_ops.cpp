@@ -282,16 +282,10 @@ Value multiplyVectors(const ValueList& a, const ValueList& b, Log& log, const as
   return Value();
 }
 
-// One-character ASCII strings, made once per thread (Values count references without atomics):
-// indexing strings in loops is common.
-const Value& asciiCharacter(char c) {
-  thread_local const std::vector<Value> table = [] {
-    std::vector<Value> t;
-    for (int i = 0; i < 128; ++i) t.push_back(Value(std::string(1, static_cast<char>(i))));
-    return t;
-  }();
-  return table[static_cast<unsigned char>(c) & 0x7F];
-}
+// A one-character string, made afresh: Values count references without atomics, so no payload
+// may outlive its evaluation in a cache that another evaluation (on another thread, e.g. the
+// viewer's worker) shares with results handed to a different thread.
+Value asciiCharacter(char c) { return Value(std::string(1, c)); }
 
 // --- comparison
 // -----------------------------------------------------------------------------------
