@@ -736,6 +736,104 @@ bool pushableMatrix(const scad::Node& node, Mat4* m) {
 
 Geometry evaluatePushed(Evaluator& ev, const scad::Node& node, const std::vector<Mat4>& chain);
 
+/// True when two soups have faces in (nearly) one plane whose boxes meet: a contact that is
+/// exact in the local frame and only approximately so once a rotation has been applied to the
+/// doubles (the exact union would then keep slivers). Big pairs count as a contact.
+bool nearCoplanarContact(const PolyMesh& a, const PolyMesh& b) {
+  if (a.faces.size() * b.faces.size() > 1000000) return true;
+  struct Plane {
+    Vec3 n;
+    double d;
+    BBox3 box;
+  };
+  auto planes = [](const PolyMesh& m, double* scale) {
+    std::vector<Plane> out;
+    for (const auto& f : m.faces) {
+      Plane p{{0, 0, 0}, 0, {}};
+      for (size_t i = 0; i < f.size(); ++i) {
+        const Vec3 &u = f[i], &v = f[(i + 1) % f.size()];
+        p.n[0] += (u[1] - v[1]) * (u[2] + v[2]);
+        p.n[1] += (u[2] - v[2]) * (u[0] + v[0]);
+        p.n[2] += (u[0] - v[0]) * (u[1] + v[1]);
+        p.box.add(u);
+        *scale = std::max({*scale, std::fabs(u[0]), std::fabs(u[1]), std::fabs(u[2])});
+      }
+      double len = std::sqrt(p.n[0] * p.n[0] + p.n[1] * p.n[1] + p.n[2] * p.n[2]);
+      if (!(len > 0)) continue;
+      for (double& c : p.n) c /= len;
+      p.d = p.n[0] * f[0][0] + p.n[1] * f[0][1] + p.n[2] * f[0][2];
+      out.push_back(p);
+    }
+    return out;
+  };
+  double scale = 0;
+  std::vector<Plane> pa = planes(a, &scale), pb = planes(b, &scale);
+  const double tol = 1e-9 * (scale + 1);
+  for (const Plane& x : pa) {
+    BBox3 bx = x.box;
+    for (int k = 0; k < 3; ++k) bx.min[k] -= tol, bx.max[k] += tol;
+    for (const Plane& y : pb) {
+      double dot = x.n[0] * y.n[0] + x.n[1] * y.n[1] + x.n[2] * y.n[2];
+      if (std::fabs(dot) < 1 - 1e-9) continue;
+      if (std::fabs(x.d - (dot > 0 ? y.d : -y.d)) > tol) continue;
+      if (bx.overlaps(y.box)) return true;
+    }
+  }
+  return false;
+}
+
+/// The primitives' soups of a pure3D subtree under `chain` (what pushing the chain down would
+/// transform); false when something else than a soup is met.
+bool pushedLeaves(Evaluator& ev, const scad::Node& node, const std::vector<Mat4>& chain,
+                  std::vector<PolyMesh>* out) {
+  if (node.isBackground) return true;
+  const std::string& n = node.name;
+  Mat4 m;
+  bool matrix = pushableMatrix(node, &m);
+  if (unionLike(n) || matrix || n == "difference" || n == "intersection" || n == "hull") {
+    std::vector<Mat4> inner = chain;
+    if (matrix) inner.push_back(m);
+    for (const auto& c : node.children) {
+      if (c && !pushedLeaves(ev, *c, inner, out)) return false;
+    }
+    return true;
+  }
+  Geometry g = evaluateNode(ev, node);
+  if (g.isEmpty()) return true;
+  if (g.kind != Geometry::Kind::Mesh3D) return false;
+  Geometry t = materialize(ev, Part{g, chain});
+  out->push_back(*t.mesh);
+  return true;
+}
+
+/// Whether a rotation (or any non-translation) `m` may be pushed down into `node`'s children:
+/// only when no two of the primitives below touch along a shared plane (see
+/// nearCoplanarContact); otherwise the subtree is evaluated in its own frame and the exact
+/// solid is transformed, as openscad does.
+bool safeToPush(Evaluator& ev, const scad::Node& node, const Mat4& m) {
+  std::vector<PolyMesh> leaves;
+  std::vector<Mat4> chain{m};
+  for (const auto& c : node.children) {
+    if (c && !pushedLeaves(ev, *c, chain, &leaves)) return false;
+  }
+  std::vector<BBox3> boxes;
+  for (const auto& l : leaves) {
+    BBox3 b = bboxOf(l);
+    for (int k = 0; k < 3; ++k) {
+      double slack = 1e-9 * (std::fabs(b.min[k]) + std::fabs(b.max[k]) + 1);
+      b.min[k] -= slack;
+      b.max[k] += slack;
+    }
+    boxes.push_back(b);
+  }
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    for (size_t j = i + 1; j < leaves.size(); ++j) {
+      if (boxes[i].overlaps(boxes[j]) && nearCoplanarContact(leaves[i], leaves[j])) return false;
+    }
+  }
+  return true;
+}
+
 /// The parts whose union is `node` transformed by `chain` (a pure3D subtree).
 void collectParts(Evaluator& ev, const scad::Node& node, const std::vector<Mat4>& chain,
                   std::vector<Part>* out) {
@@ -752,7 +850,7 @@ void collectParts(Evaluator& ev, const scad::Node& node, const std::vector<Mat4>
     return;
   }
   Mat4 m;
-  if (pushableMatrix(node, &m)) {
+  if (pushableMatrix(node, &m) && (isTranslation(m) || safeToPush(ev, node, m))) {
     std::vector<Mat4> inner = chain;
     inner.push_back(m);
     for (const auto& c : node.children) {
@@ -820,7 +918,9 @@ Geometry evaluateUncached(Evaluator& ev, const scad::Node& node) {
   // pushed down (see collectParts).
   Mat4 pushed;
   bool isMatrix = name == "multmatrix";
-  if ((unionLike(name) || (isMatrix && pushableMatrix(node, &pushed))) && pure3D(ev, node)) {
+  if ((unionLike(name) || (isMatrix && pushableMatrix(node, &pushed) &&
+                           (isTranslation(pushed) || safeToPush(ev, node, pushed)))) &&
+      pure3D(ev, node)) {
     std::vector<Mat4> chain;
     if (isMatrix) chain.push_back(pushed);
     std::vector<Part> parts;

@@ -102,8 +102,9 @@ bool triangulateCycles(const std::vector<DoublePoint>& pts,
     std::vector<std::vector<CDT::Vertex_handle>> vh(loops.size());
     for (size_t l = 0; l < loops.size(); ++l) {
       for (std::size_t k : loops[l]) {
+        size_t known = cdt.number_of_vertices();
         auto v = cdt.insert(EK::Point_3(pts[k].x(), pts[k].y(), pts[k].z()));
-        if (v->info() != 0) {
+        if (cdt.number_of_vertices() == known) {
           // A corner visited twice (a pinched facet, or two corners that round together):
           // one vertex; checked by area below instead of by triangle count.
           pinched = true;
