@@ -1108,21 +1108,24 @@ NodePtr color(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
   return withChildren(n, ev, inst, ctx);
 }
 
-// openscad warns at every further `!` instantiation after the first one it met (the same
-// instantiation again, in a loop, is not a further one). Only builtin instantiations are seen
-// here; a `!` on a user module call is set by the evaluator and not counted.
+// A builtin's `!` is noted before the builtin runs, as openscad does.
 template <BuiltinModule F>
 NodePtr checkRoot(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
                   const ContextPtr& ctx) {
-  if (inst.isRoot) {
-    bool first = ev.log().firstTime("root modifier");
-    bool again = !ev.log().firstTime("root modifier at " + std::to_string(uintptr_t(&inst)));
-    if (!first && !again) ev.log().warning("More than one Root Modifier (!)", inst.loc);
-  }
+  noteRootModifier(ev, inst);
   return F(ev, inst, args, ctx);
 }
 
 }  // namespace
+
+// openscad warns at every further `!` instantiation after the first one it met (the same
+// instantiation again, in a loop, is not a further one).
+void noteRootModifier(Evaluator& ev, const ast::ModuleInstantiation& inst) {
+  if (!inst.isRoot) return;
+  bool first = ev.log().firstTime("root modifier");
+  bool again = !ev.log().firstTime("root modifier at " + std::to_string(uintptr_t(&inst)));
+  if (!first && !again) ev.log().warning("More than one Root Modifier (!)", inst.loc);
+}
 
 BuiltinModule findBuiltinModule(const std::string& name) {
   static const std::map<std::string, BuiltinModule> modules = {

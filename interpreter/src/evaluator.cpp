@@ -1342,6 +1342,7 @@ void Evaluator::instantiateUserModule(const ast::ModuleDefinition& def,
     evalHoisted(t, *mc);
     for (const auto& child : def.body->children) instantiate(*child, mc, node->children);
   }
+  noteRootModifier(*this, inst);
   out.push_back(node);
 }
 

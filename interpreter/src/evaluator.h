@@ -102,6 +102,9 @@ using BuiltinModule = NodePtr (*)(Evaluator& ev, const ast::ModuleInstantiation&
                                   const Arguments& args, const ContextPtr& ctx);
 /// The builtin module with this name, or null (builtin_modules.cpp).
 BuiltinModule findBuiltinModule(const std::string& name);
+/// Warns "More than one Root Modifier (!)" at a `!` instantiation after the first one met
+/// (builtin_modules.cpp; builtins call it before they run, user modules after their body).
+void noteRootModifier(Evaluator& ev, const ast::ModuleInstantiation& inst);
 
 class Evaluator {
  public:
