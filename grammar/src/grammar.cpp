@@ -152,3 +152,49 @@ std::vector<std::string> libraryPathFromEnvironment() {
 }
 
 }  // namespace scad::ast
+
+namespace scad::ast {
+
+const char* opSymbol(Op op) {
+  switch (op) {
+    case Op::Not:
+      return "!";
+    case Op::Negate:
+      return "-";
+    case Op::Plus:
+      return "+";
+    case Op::Or:
+      return "||";
+    case Op::And:
+      return "&&";
+    case Op::Equal:
+      return "==";
+    case Op::NotEqual:
+      return "!=";
+    case Op::Less:
+      return "<";
+    case Op::LessEqual:
+      return "<=";
+    case Op::Greater:
+      return ">";
+    case Op::GreaterEqual:
+      return ">=";
+    case Op::Add:
+      return "+";
+    case Op::Subtract:
+      return "-";
+    case Op::Multiply:
+      return "*";
+    case Op::Divide:
+      return "/";
+    case Op::Modulo:
+      return "%";
+    case Op::Power:
+      return "^";
+    case Op::None:
+      break;
+  }
+  return "?";
+}
+
+}  // namespace scad::ast

@@ -11,41 +11,6 @@ namespace {
 
 void print(std::string& out, const ast::Expr& e);
 
-const char* binarySymbol(ast::Op op) {
-  switch (op) {
-    case ast::Op::Or:
-      return " || ";
-    case ast::Op::And:
-      return " && ";
-    case ast::Op::Equal:
-      return " == ";
-    case ast::Op::NotEqual:
-      return " != ";
-    case ast::Op::Less:
-      return " < ";
-    case ast::Op::LessEqual:
-      return " <= ";
-    case ast::Op::Greater:
-      return " > ";
-    case ast::Op::GreaterEqual:
-      return " >= ";
-    case ast::Op::Add:
-      return " + ";
-    case ast::Op::Subtract:
-      return " - ";
-    case ast::Op::Multiply:
-      return " * ";
-    case ast::Op::Divide:
-      return " / ";
-    case ast::Op::Modulo:
-      return " % ";
-    case ast::Op::Power:
-      return " ^ ";
-    default:
-      return " ? ";
-  }
-}
-
 void printOperand(std::string& out, const std::vector<ast::ExprPtr>& operands, size_t i) {
   if (i < operands.size() && operands[i]) print(out, *operands[i]);
 }
@@ -130,7 +95,9 @@ void print(std::string& out, const ast::Expr& e) {
     case ast::ExprKind::Binary:
       out += '(';
       printOperand(out, ops, 0);
-      out += binarySymbol(e.op);
+      out += ' ';
+      out += ast::opSymbol(e.op);
+      out += ' ';
       printOperand(out, ops, 1);
       out += ')';
       return;

@@ -13,53 +13,11 @@ namespace scad {
 
 namespace {
 
-const char* opSymbol(ast::Op op) {
-  switch (op) {
-    case ast::Op::Not:
-      return "!";
-    case ast::Op::Negate:
-      return "-";
-    case ast::Op::Plus:
-      return "+";
-    case ast::Op::Or:
-      return "||";
-    case ast::Op::And:
-      return "&&";
-    case ast::Op::Equal:
-      return "==";
-    case ast::Op::NotEqual:
-      return "!=";
-    case ast::Op::Less:
-      return "<";
-    case ast::Op::LessEqual:
-      return "<=";
-    case ast::Op::Greater:
-      return ">";
-    case ast::Op::GreaterEqual:
-      return ">=";
-    case ast::Op::Add:
-      return "+";
-    case ast::Op::Subtract:
-      return "-";
-    case ast::Op::Multiply:
-      return "*";
-    case ast::Op::Divide:
-      return "/";
-    case ast::Op::Modulo:
-      return "%";
-    case ast::Op::Power:
-      return "^";
-    case ast::Op::None:
-      break;
-  }
-  return "?";
-}
-
 void warnUndefined(Log& log, const ast::Location& loc, const Value& a, ast::Op op, const Value& b) {
   std::string text = "undefined operation (";
   text += a.typeName();
   text += ' ';
-  text += opSymbol(op);
+  text += ast::opSymbol(op);
   text += ' ';
   text += b.typeName();
   text += ')';
@@ -347,7 +305,7 @@ Value compare(ast::Op op, const Value& a, const Value& b, Log& log, const ast::L
       std::string text = "operation undefined (";
       text += a.typeName();
       text += ' ';
-      text += opSymbol(op);
+      text += ast::opSymbol(op);
       text += ' ';
       text += b.typeName();
       text += ')';

@@ -7,48 +7,6 @@ namespace scad::test {
 
 namespace {
 
-const char* opText(ast::Op op) {
-  switch (op) {
-    case ast::Op::Not:
-      return "!";
-    case ast::Op::Negate:
-      return "-";
-    case ast::Op::Plus:
-      return "+";
-    case ast::Op::Or:
-      return "||";
-    case ast::Op::And:
-      return "&&";
-    case ast::Op::Equal:
-      return "==";
-    case ast::Op::NotEqual:
-      return "!=";
-    case ast::Op::Less:
-      return "<";
-    case ast::Op::LessEqual:
-      return "<=";
-    case ast::Op::Greater:
-      return ">";
-    case ast::Op::GreaterEqual:
-      return ">=";
-    case ast::Op::Add:
-      return "+";
-    case ast::Op::Subtract:
-      return "-";
-    case ast::Op::Multiply:
-      return "*";
-    case ast::Op::Divide:
-      return "/";
-    case ast::Op::Modulo:
-      return "%";
-    case ast::Op::Power:
-      return "^";
-    case ast::Op::None:
-      break;
-  }
-  return "?";
-}
-
 // Enough of openscad's number format for the test corpus: 6 significant digits, exponent
 // without leading zeros.
 std::string number(double v) {
@@ -114,9 +72,9 @@ std::string printExpr(const ast::Expr& e) {
       return "[" + printExpr(*o[0]) + " : " + printExpr(*o[1]) +
              (o.size() == 3 ? " : " + printExpr(*o[2]) : "") + "]";
     case K::Unary:
-      return opText(e.op) + printExpr(*o[0]);
+      return ast::opSymbol(e.op) + printExpr(*o[0]);
     case K::Binary:
-      return "(" + printExpr(*o[0]) + " " + opText(e.op) + " " + printExpr(*o[1]) + ")";
+      return "(" + printExpr(*o[0]) + " " + ast::opSymbol(e.op) + " " + printExpr(*o[1]) + ")";
     case K::Ternary:
       return "(" + printExpr(*o[0]) + " ? " + printExpr(*o[1]) + " : " + printExpr(*o[2]) + ")";
     case K::Call: {

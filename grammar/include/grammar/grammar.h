@@ -89,6 +89,9 @@ enum class Op {
   Power,
 };
 
+/// The operator as written in OpenSCAD source ("!", "-", "||", "^", ...; "?" for None).
+const char* opSymbol(Op op);
+
 /// One expression node. A single node type with a kind tag keeps the parser and the
 /// evaluator's switch simple; the comment on ExprKind says which fields each kind uses.
 struct Expr {
