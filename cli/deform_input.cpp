@@ -1,6 +1,8 @@
 #include "deform_input.h"
 
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "csg/csg.h"
@@ -75,6 +77,23 @@ bool loadDeformInput(const deform::InputSpec& in, deform::LoadedInput& out, std:
   deform::InputSpec spec = in;
   spec.surface = &S;
   return deform::loadTetMeshInput(spec, out, error);
+}
+
+int usage(const char* text, const std::string& problem) {
+  std::cerr << "scadform: " << problem << "\n" << text;
+  return 2;
+}
+
+bool parseNumber(const std::string& s, double& v) {
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return !s.empty() && end == s.c_str() + s.size() && std::isfinite(v);
+}
+
+bool parseInteger(const std::string& s, long& v) {
+  char* end = nullptr;
+  v = std::strtol(s.c_str(), &end, 10);
+  return !s.empty() && end == s.c_str() + s.size();
 }
 
 }  // namespace scadform

@@ -17,4 +17,11 @@ bool loadSurfaceInput(const std::string& path, deform::TriSurface& S, std::strin
 /// deform::loadTetMeshInput, with `.scad` IN rendered first; same contract.
 bool loadDeformInput(const deform::InputSpec& in, deform::LoadedInput& out, std::string& error);
 
+/// Prints "scadform: PROBLEM" and the subcommand's usage text to stderr; returns exit code 2.
+int usage(const char* text, const std::string& problem);
+
+/// A whole-string finite number / base-10 integer (no trailing characters).
+bool parseNumber(const std::string& s, double& v);
+bool parseInteger(const std::string& s, long& v);
+
 }  // namespace scadform

@@ -23,23 +23,6 @@ const char* kTetraUsage =
 const char* kVoxelizeUsage =
     "usage: scadform voxelize IN.{scad,stl,off,obj} --dx D -o OUT_voxel_info.txt\n";
 
-int usage(const char* text, const std::string& problem) {
-  std::cerr << "scadform: " << problem << "\n" << text;
-  return 2;
-}
-
-bool parseNumber(const std::string& s, double& v) {
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return !s.empty() && end == s.c_str() + s.size() && std::isfinite(v);
-}
-
-bool parseInteger(const std::string& s, long& v) {
-  char* end = nullptr;
-  v = std::strtol(s.c_str(), &end, 10);
-  return !s.empty() && end == s.c_str() + s.size();
-}
-
 // Handle positions to insert: the positions used by point handles and bones (cage-only
 // positions are not inserted), with bones re-indexed into that list.
 bool loadHandles(const std::string& path, deform::HandleGeometry& G, int& count,

@@ -37,23 +37,6 @@ const char* kDeformUsage =
     "  --weights W: weights saved by `scadform weights` (lbs, dmat or plain) instead of\n"
     "      computing them\n";
 
-int usage(const char* text, const std::string& problem) {
-  std::cerr << "scadform: " << problem << "\n" << text;
-  return 2;
-}
-
-bool parseNumber(const std::string& s, double& v) {
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return !s.empty() && end == s.c_str() + s.size() && std::isfinite(v);
-}
-
-bool parseInteger(const std::string& s, long& v) {
-  char* end = nullptr;
-  v = std::strtol(s.c_str(), &end, 10);
-  return !s.empty() && end == s.c_str() + s.size();
-}
-
 struct Options {
   deform::InputSpec in;
   std::string handlesPath, out, posePath, weightsPath;
