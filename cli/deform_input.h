@@ -17,6 +17,10 @@ bool loadSurfaceInput(const std::string& path, deform::TriSurface& S, std::strin
 /// deform::loadTetMeshInput, with `.scad` IN rendered first; same contract.
 bool loadDeformInput(const deform::InputSpec& in, deform::LoadedInput& out, std::string& error);
 
+/// The positions to insert into a TetGen mesh for these handles: those used by point handles
+/// and bone ends (cage-only positions are not inserted), with bones re-indexed into that list.
+deform::HandleGeometry geometryOf(const deform::Handles& H);
+
 /// Prints "scadform: PROBLEM" and the subcommand's usage text to stderr; returns exit code 2.
 int usage(const char* text, const std::string& problem);
 

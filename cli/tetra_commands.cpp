@@ -23,29 +23,12 @@ const char* kTetraUsage =
 const char* kVoxelizeUsage =
     "usage: scadform voxelize IN.{scad,stl,off,obj} --dx D -o OUT_voxel_info.txt\n";
 
-// Handle positions to insert: the positions used by point handles and bones (cage-only
-// positions are not inserted), with bones re-indexed into that list.
+// Reads a handles file and the positions to insert for it (geometryOf).
 bool loadHandles(const std::string& path, deform::HandleGeometry& G, int& count,
                  std::string& error) {
   deform::Handles H;
   if (!deform::readHandles(path, H, error)) return false;
-  std::vector<int> map(H.C.rows(), -1);
-  std::vector<int> rows;
-  auto use = [&](int c) {
-    if (map[c] < 0) {
-      map[c] = int(rows.size());
-      rows.push_back(c);
-    }
-    return map[c];
-  };
-  for (int i = 0; i < H.P.size(); ++i) use(H.P(i));
-  G.B.resize(H.BE.rows(), 2);
-  for (int b = 0; b < H.BE.rows(); ++b) {
-    G.B(b, 0) = use(H.BE(b, 0));
-    G.B(b, 1) = use(H.BE(b, 1));
-  }
-  G.P.resize(rows.size(), 3);
-  for (size_t r = 0; r < rows.size(); ++r) G.P.row(r) = H.C.row(rows[r]);
+  G = geometryOf(H);
   count = H.count();
   return true;
 }

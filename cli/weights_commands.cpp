@@ -130,28 +130,6 @@ int parse(int argc, char** argv, bool deformCmd, Options& o) {
   return -1;
 }
 
-// The positions to insert into a TetGen mesh: those of point handles and bone ends.
-deform::HandleGeometry geometryOf(const deform::Handles& H) {
-  std::vector<int> map(H.C.rows(), -1), rows;
-  auto use = [&](int c) {
-    if (map[c] < 0) {
-      map[c] = static_cast<int>(rows.size());
-      rows.push_back(c);
-    }
-    return map[c];
-  };
-  deform::HandleGeometry G;
-  for (int i = 0; i < H.P.size(); ++i) use(H.P(i));
-  G.B.resize(H.BE.rows(), 2);
-  for (int b = 0; b < H.BE.rows(); ++b) {
-    G.B(b, 0) = use(H.BE(b, 0));
-    G.B(b, 1) = use(H.BE(b, 1));
-  }
-  G.P.resize(rows.size(), 3);
-  for (size_t r = 0; r < rows.size(); ++r) G.P.row(r) = H.C.row(rows[r]);
-  return G;
-}
-
 struct Computed {
   deform::LoadedInput loaded;
   deform::Handles H;
