@@ -53,6 +53,14 @@ ParseResult parseWith(const std::string& text, const std::string& path,
   return result;
 }
 
+/// The result for a file that cannot be read: openscad's message, no AST.
+ParseResult unreadable(const std::string& path) {
+  ParseResult result;
+  result.messages.push_back(
+      {ParseMessage::Severity::Error, "Can't open input file '" + path + "'!"});
+  return result;
+}
+
 }  // namespace
 
 ParseResult parseText(const std::string& text, const std::string& path,
@@ -63,23 +71,13 @@ ParseResult parseText(const std::string& text, const std::string& path,
 ParseResult parseLibraryFile(const std::string& path, const std::string& mainDir,
                              const std::vector<std::string>& libraryPath) {
   std::string text;
-  if (!grammar::readFileText(path, text)) {
-    ParseResult result;
-    result.messages.push_back(
-        {ParseMessage::Severity::Error, "Can't open input file '" + path + "'!"});
-    return result;
-  }
+  if (!grammar::readFileText(path, text)) return unreadable(path);
   return parseWith(text, path, libraryPath, mainDir.empty() ? std::string(".") : mainDir);
 }
 
 ParseResult parseFile(const std::string& path, const std::vector<std::string>& libraryPath) {
   std::string text;
-  if (!grammar::readFileText(path, text)) {
-    ParseResult result;
-    result.messages.push_back(
-        {ParseMessage::Severity::Error, "Can't open input file '" + path + "'!"});
-    return result;
-  }
+  if (!grammar::readFileText(path, text)) return unreadable(path);
   return parseText(text, path, libraryPath);
 }
 
@@ -87,12 +85,7 @@ ParseResult parseMainFile(const std::string& path,
                           const std::vector<std::string>& commandLineAssignments,
                           const std::vector<std::string>& libraryPath) {
   std::string text;
-  if (!grammar::readFileText(path, text)) {
-    ParseResult result;
-    result.messages.push_back(
-        {ParseMessage::Severity::Error, "Can't open input file '" + path + "'!"});
-    return result;
-  }
+  if (!grammar::readFileText(path, text)) return unreadable(path);
   ParseResult result = parseText(mainFileText(text, commandLineAssignments), path, libraryPath);
   if (!result.file) {
     result.messages.push_back({ParseMessage::Severity::Error, "Can't parse file '" + path + "'!"});
