@@ -630,33 +630,8 @@ Value Evaluator::evalNode(const ast::Expr& e, const ContextPtr& c) {
       Value a = eval(*e.operands[0], c);
       Value b = eval(*e.operands[1], c);
       if (a.isNumber() && b.isNumber()) {
-        double x = a.toDouble(), y = b.toDouble();
-        switch (e.op) {
-          case ast::Op::Add:
-            return Value(x + y);
-          case ast::Op::Subtract:
-            return Value(x - y);
-          case ast::Op::Multiply:
-            return Value(x * y);
-          case ast::Op::Less:
-            return Value(x < y);
-          case ast::Op::LessEqual:
-            return Value(x <= y);
-          case ast::Op::Greater:
-            return Value(x > y);
-          case ast::Op::GreaterEqual:
-            return Value(x >= y);
-          case ast::Op::Equal:
-            return Value(x == y);
-          case ast::Op::NotEqual:
-            return Value(x != y);
-          case ast::Op::Divide:
-            return Value(x / y);
-          case ast::Op::Modulo:
-            return Value(fastFmod(x, y));
-          default:
-            break;
-        }
+        Value r;
+        if (numericBinary(e.op, a.toDouble(), b.toDouble(), r)) return r;
       }
       return binaryOp(e.op, a, b, log_, e.loc);
     }
