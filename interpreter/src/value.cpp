@@ -131,58 +131,84 @@ uint64_t RangeValue::numValues() const {
 // ---------------------------------------------------------------------------------------------
 // Construction and access
 
-Value::Value(std::string s) : type_(ValueType::String) {
-  setPayload(makeLocal<const StringPayload>(std::move(s)));
-}
+Value::Value(std::string s) : type_(ValueType::String) { hold<StringPayload>(std::move(s)); }
 
 Value::Value(ValueList v) : type_(ValueType::Vector) {
-  if (!v.empty()) setPayload(makeLocal<const ValueList>(std::move(v)));
+  if (!v.empty()) hold<ValueList>(std::move(v));
 }
 
 Value::Value(std::shared_ptr<const ValueList> v) : type_(ValueType::Vector) {
-  // Values count references without atomics (see LocalPtr): the list is copied.
-  if (v && !v->empty()) setPayload(makeLocal<const ValueList>(*v));
+  // Values count references without atomics: the list is copied.
+  if (v && !v->empty()) hold<ValueList>(*v);
 }
 
-Value::Value(RangeValue r) : type_(ValueType::Range) { setPayload(makeLocal<const RangeValue>(r)); }
+Value::Value(RangeValue r) : type_(ValueType::Range) { hold<RangeValue>(r); }
 
-Value::Value(FunctionValue f) : type_(ValueType::Function) {
-  setPayload(makeLocal<const FunctionValue>(std::move(f)));
+Value::Value(FunctionValue f) : type_(ValueType::Function) { hold<FunctionValue>(std::move(f)); }
+
+namespace {
+template <typename T>
+void destroyHeld(detail::Counted* c) {
+  auto* h = static_cast<detail::Holder<T>*>(c);
+  h->~Holder<T>();
+  pool::release(h, sizeof(detail::Holder<T>));
+}
+}  // namespace
+
+void Value::destroyPayload() {
+  detail::Counted* c = bits_.payload;
+  owns_ = false;
+  switch (type_) {
+    case ValueType::String:
+      destroyHeld<StringPayload>(c);
+      return;
+    case ValueType::Vector:
+      destroyHeld<ValueList>(c);
+      return;
+    case ValueType::Range:
+      destroyHeld<RangeValue>(c);
+      return;
+    case ValueType::Function:
+      destroyHeld<FunctionValue>(c);
+      return;
+    default:
+      return;
+  }
 }
 
 const std::string& Value::str() const {
   if (type_ != ValueType::String) return emptyString();
-  return static_cast<const StringPayload*>(raw())->text;
+  return held<StringPayload>().text;
 }
 
 bool Value::isAscii() const {
   if (type_ != ValueType::String) return true;
-  return static_cast<const StringPayload*>(raw())->ascii;
+  return held<StringPayload>().ascii;
 }
 
 std::shared_ptr<const ValueList> Value::vecPtr() const {
   if (type_ != ValueType::Vector || !owns_)
     return std::shared_ptr<const ValueList>(std::shared_ptr<const ValueList>(), &emptyList());
-  LocalPtr<const void> keep = payload();
-  return std::shared_ptr<const ValueList>(static_cast<const ValueList*>(raw()),
-                                          [keep](const ValueList*) mutable { keep.reset(); });
+  Value keep = *this;
+  return std::shared_ptr<const ValueList>(&held<ValueList>(),
+                                          [keep](const ValueList*) mutable { keep = Value(); });
 }
 
 const RangeValue& Value::range() const {
   static const RangeValue none{};
   if (type_ != ValueType::Range) return none;
-  return *static_cast<const RangeValue*>(raw());
+  return held<RangeValue>();
 }
 
 const FunctionValue& Value::function() const {
   static const FunctionValue none{};
   if (type_ != ValueType::Function) return none;
-  return *static_cast<const FunctionValue*>(raw());
+  return held<FunctionValue>();
 }
 
 bool Value::getDouble(double& out) const {
   if (type_ != ValueType::Number) return false;
-  out = num_;
+  out = bits_.num;
   return true;
 }
 
@@ -192,7 +218,7 @@ bool Value::toBoolOther() const {
       return false;
     case ValueType::Bool:
     case ValueType::Number:
-      return num_ != 0;  // nan is true, as in openscad
+      return bits_.num != 0;  // nan is true, as in openscad
     case ValueType::String:
       return !str().empty();
     case ValueType::Vector:
@@ -225,7 +251,7 @@ const char* Value::typeName() const {
 }
 
 size_t Value::length() const {
-  if (type_ == ValueType::String) return static_cast<const StringPayload*>(raw())->codePoints;
+  if (type_ == ValueType::String) return held<StringPayload>().codePoints;
   if (type_ == ValueType::Vector) return vec().size();
   return 0;
 }
@@ -239,10 +265,10 @@ void Value::appendEcho(std::string& out) const {
       out += "undef";
       return;
     case ValueType::Bool:
-      out += num_ != 0 ? "true" : "false";
+      out += bits_.num != 0 ? "true" : "false";
       return;
     case ValueType::Number:
-      appendNumber(out, num_);
+      appendNumber(out, bits_.num);
       return;
     case ValueType::String:
       // openscad quotes strings but does not escape their content.
@@ -311,9 +337,9 @@ bool Value::operator==(const Value& o) const {
       return true;
     case ValueType::Bool:
     case ValueType::Number:
-      return num_ == o.num_;
+      return bits_.num == o.bits_.num;
     case ValueType::String:
-      return raw() == o.raw() || str() == o.str();
+      return identity() == o.identity() || str() == o.str();
     case ValueType::Vector: {
       const ValueList& a = vec();
       const ValueList& b = o.vec();
@@ -331,7 +357,7 @@ bool Value::operator==(const Value& o) const {
     case ValueType::Function:
       // The same function value (an alias of one literal evaluation) is equal to itself;
       // two evaluations of a literal are different functions.
-      return raw() == o.raw();
+      return identity() == o.identity();
   }
   return false;
 }

@@ -17,7 +17,9 @@
 namespace scad {
 
 class Value;
-using ValueList = std::vector<Value>;
+/// A list's elements. Their buffer comes from the evaluator's pool (pool.h): programs build
+/// and drop many small lists.
+using ValueList = std::vector<Value, pool::Allocator<Value>>;
 
 /// Shared ownership with plain (not atomic) reference counts, for the evaluator's values and
 /// contexts: they are made, copied and dropped by one evaluation thread. An evaluation's
@@ -55,60 +57,62 @@ struct FunctionValue {
 
 enum class ValueType { Undef, Bool, Number, String, Vector, Range, Function };
 
+namespace detail {
+/// The reference count at the head of every Value payload (see Value).
+struct Counted {
+  uint64_t refs = 1;
+};
+template <typename T>
+struct Holder : Counted {
+  template <typename... Args>
+  explicit Holder(Args&&... args) : obj(std::forward<Args>(args)...) {}
+  T obj;
+};
+}  // namespace detail
+
 class Value {
  public:
   Value() = default;  // undef
-  // Copying shares the payload. (Written out so that destroying a number or bool, the common
-  // case, is an inline test rather than a call into the shared pointer's release.)
-  Value(const Value& o) : type_(o.type_), num_(o.num_) {
-    if (o.owns_) {
-      new (storage_) Payload(o.payload());
-      owns_ = true;
-    }
+  // Copying shares the payload. (Written out so that copying or destroying a number or bool,
+  // the common case, is an inline test and no call.)
+  Value(const Value& o) : type_(o.type_), owns_(o.owns_), bits_(o.bits_) {
+    if (owns_) ++bits_.payload->refs;
   }
-  Value(Value&& o) noexcept : type_(o.type_), num_(o.num_) {
+  Value(Value&& o) noexcept : type_(o.type_), owns_(o.owns_), bits_(o.bits_) {
     if (o.owns_) {
-      new (storage_) Payload(std::move(o.payload()));
-      owns_ = true;
-      o.release();
+      o.owns_ = false;
       o.type_ = ValueType::Undef;
     }
   }
   Value& operator=(const Value& o) {
-    if (this == &o) return *this;
-    ValueType t = o.type_;  // read first: releasing the old payload may destroy `o`
-    double n = o.num_;
-    if (o.owns_)
-      setPayload(o.payload());
-    else
-      release();
+    // Take the new reference first: releasing the old payload may destroy `o`.
+    ValueType t = o.type_;
+    bool owns = o.owns_;
+    Bits bits = o.bits_;
+    if (owns) ++bits.payload->refs;
+    Value old(std::move(*this));
     type_ = t;
-    num_ = n;
+    owns_ = owns;
+    bits_ = bits;
     return *this;
   }
   Value& operator=(Value&& o) noexcept {
     if (this == &o) return *this;
-    ValueType t = o.type_;
-    double n = o.num_;
-    if (o.owns_) {
-      Payload p(std::move(o.payload()));
-      o.release();
-      o.type_ = ValueType::Undef;
-      setPayload(std::move(p));
-    } else {
-      release();
-    }
-    type_ = t;
-    num_ = n;
+    Value old(std::move(*this));
+    type_ = o.type_;
+    owns_ = o.owns_;
+    bits_ = o.bits_;
+    o.owns_ = false;
+    o.type_ = ValueType::Undef;
     return *this;
   }
   ~Value() {
-    if (owns_) payload().~Payload();
+    if (owns_ && --bits_.payload->refs == 0) destroyPayload();
   }
   static Value undef() { return Value(); }
-  Value(bool b) : type_(ValueType::Bool), num_(b ? 1 : 0) {}
-  Value(double d) : type_(ValueType::Number), num_(d) {}
-  Value(int i) : type_(ValueType::Number), num_(i) {}
+  Value(bool b) : type_(ValueType::Bool) { bits_.num = b ? 1 : 0; }
+  Value(double d) : type_(ValueType::Number) { bits_.num = d; }
+  Value(int i) : type_(ValueType::Number) { bits_.num = i; }
   Value(std::string s);
   Value(const char* s) : Value(std::string(s)) {}
   Value(ValueList v);
@@ -128,22 +132,25 @@ class Value {
   /// OpenSCAD truthiness: false for 0, "", [], undef and false; nan, ranges and functions are
   /// true (as 2021.01).
   bool toBool() const {
-    if (type_ == ValueType::Bool || type_ == ValueType::Number) return num_ != 0;
+    if (type_ == ValueType::Bool || type_ == ValueType::Number) return bits_.num != 0;
     return toBoolOther();
   }
-  double toDouble() const { return num_; }  // only meaningful for Number and Bool
+  /// Only meaningful for Number and Bool.
+  double toDouble() const {
+    return type_ == ValueType::Number || type_ == ValueType::Bool ? bits_.num : 0.0;
+  }
   /// True and sets `out` when this is a number (finite, infinite or nan; not a bool), as
   /// openscad's getDouble.
   bool getDouble(double& out) const;
   const std::string& str() const;  // precondition: isString()
   const ValueList& vec() const {   // precondition: isVector() (else an empty list)
-    if (type_ == ValueType::Vector && owns_) return *static_cast<const ValueList*>(raw());
+    if (type_ == ValueType::Vector && owns_) return held<ValueList>();
     return emptyList();
   }
   static const ValueList& emptyList();
-  /// The shared element list (by value: the payload is stored type-erased). The returned
-  /// pointer keeps the list alive; it is for callers outside the evaluation thread's hot
-  /// paths (it allocates). Evaluator code keeps a Value copy and uses vec() instead.
+  /// The shared element list. The returned pointer keeps the list alive; it is for callers
+  /// outside the evaluation thread's hot paths (it allocates). Evaluator code keeps a Value
+  /// copy and uses vec() instead.
   std::shared_ptr<const ValueList> vecPtr() const;
   const RangeValue& range() const;  // precondition: isRange()
   const FunctionValue& function() const;
@@ -172,30 +179,29 @@ class Value {
 
  private:
   bool toBoolOther() const;
-  // The payload: string, ValueList (none for []), RangeValue or FunctionValue. Constructed in
-  // `storage_` only when owns_ is set.
-  using Payload = LocalPtr<const void>;
-  Payload& payload() { return *reinterpret_cast<Payload*>(storage_); }
-  const Payload& payload() const { return *reinterpret_cast<const Payload*>(storage_); }
-  const void* raw() const { return owns_ ? payload().get() : nullptr; }
-  void setPayload(Payload p) {
-    if (owns_) {
-      payload() = std::move(p);
-    } else {
-      new (storage_) Payload(std::move(p));
-      owns_ = true;
-    }
+  // The payload (strings, non-empty vectors, ranges, functions) is one pool block: a reference
+  // count followed by the object, whose type the Value's type tells. A Value is 16 bytes, so
+  // lists are compact and copies cheap; numbers and bools keep their double in the same place.
+  template <typename T>
+  const T& held() const {
+    return static_cast<const detail::Holder<T>*>(bits_.payload)->obj;
   }
-  void release() {
-    if (owns_) {
-      payload().~Payload();
-      owns_ = false;
-    }
+  template <typename T, typename... Args>
+  void hold(Args&&... args) {
+    using H = detail::Holder<T>;
+    void* block = pool::allocate(sizeof(H));
+    bits_.payload = new (block) H(std::forward<Args>(args)...);
+    owns_ = true;
   }
+  void destroyPayload();
+  const void* identity() const { return owns_ ? bits_.payload : nullptr; }
+
   ValueType type_ = ValueType::Undef;
   bool owns_ = false;
-  double num_ = 0;
-  alignas(Payload) unsigned char storage_[sizeof(Payload)];
+  union Bits {
+    double num;
+    detail::Counted* payload;
+  } bits_{0.0};
 };
 
 /// OpenSCAD number formatting (double-conversion, 6 significant digits, "-0" printed as "0",
