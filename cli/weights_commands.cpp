@@ -20,7 +20,7 @@ const char* kWeightsUsage =
     "usage: scadform weights IN --handles H.txt -o W.txt [--format lbs|dmat|plain]\n"
     "                        [--method nearest|linear|bbw] [--no-bounds] [--no-normalize]\n"
     "                        [--handle-tolerance T] [--tolerance K] [--threads N]\n"
-    "                        [--qp-damping F] [--qp-interior-point]\n"
+    "                        [--qp-damping F] [--qp-cap N] [--qp-interior-point]\n"
     "                        [--switches S] [--max-faces N] [--voxel-split 5|6] [--voxel D]\n"
     "       scadform weights --vertices V.txt --tets T.txt --handles H.txt -o W.txt ...\n"
     "  IN: .scad (rendered), .stl/.off/.obj (TetGen, handles inserted), .mesh, .node/.ele,\n"
@@ -80,6 +80,11 @@ int parse(int argc, char** argv, bool deformCmd, Options& o) {
       if (!value(v) || !parseNumber(v, o.bbw.add_fraction) || o.bbw.add_fraction < 0 ||
           o.bbw.add_fraction >= 1)
         return usage(text, "--qp-damping needs a fraction in [0, 1)");
+    } else if (a == "--qp-cap") {
+      long n;
+      if (!value(v) || !parseInteger(v, n) || n < 0 || n > 1000000000)
+        return usage(text, "--qp-cap needs a count of additions (0: no limit)");
+      o.bbw.add_cap = static_cast<int>(n);
     } else if (a == "--threads") {
       long n;
       if (!value(v) || !parseInteger(v, n) || n < 0 || n > 1024)

@@ -127,6 +127,7 @@ bool bbwWeights(const Eigen::MatrixXd& V, const Eigen::MatrixXi& T, const Handle
     qo.tolerance = opt.tolerance;
     qo.maxIterations = opt.max_iterations;
     qo.addFraction = opt.add_fraction;
+    qo.addCap = opt.add_cap;
     qo.interiorPointFirst = opt.interior_point;
     int threads =
         opt.threads > 0 ? opt.threads : static_cast<int>(std::thread::hardware_concurrency());

@@ -25,17 +25,26 @@
 //
 // Algorithm
 //   1. Primal-dual active set (Hintermueller, Ito, Kunisch 2002: a semismooth Newton method on
-//      the complementarity function): start from the active sets of the warm start x0 (for BBW
-//      the unconstrained biharmonic solution, shared by all handles: S_lo = {x0 < lo}, S_hi =
-//      {x0 > hi}). Each step solves the equality-constrained problem
+//      the complementarity function), started from the warm start x0 (for BBW the
+//      unconstrained biharmonic solution, shared by all handles). Each step solves the
+//      equality-constrained problem
 //          A_S x = r,  r_I = -c_I - A_IS x_S,  x_S = bound (exactly)
 //      then sets  S_lo = {i in I: x_i < lo_i} u {i in S_lo: g_i > 0},  likewise S_hi, releasing
-//      every variable whose multiplier has the wrong sign (additions damped: only violations
-//      of at least addFraction times the largest one; changes below settle * tol not made). When
-//      the sets repeat, x satisfies KKT up to the linear solve's rounding and holds the bounds
-//      exactly. Unlike a classic active set it changes many constraints per step, so it needs a
-//      handful of factorizations rather than one per constraint; it is what libigl's active set
-//      does too, but without re-analysing the pattern each step.
+//      every variable whose multiplier has the wrong sign. Additions are limited twice: only
+//      violations of at least addFraction times the largest one, and only the `cap` largest,
+//      where cap starts at addCap (4), doubles after a step that released at most a quarter of
+//      the previous step's additions and halves (not below addCap) after one that released
+//      more; changes below settle * tol are not made. The first active set is what the first
+//      step from the empty set would add. When the sets repeat, x satisfies KKT up to the linear
+//      solve's rounding and holds the bounds exactly.
+//      Cost model (spot, n = 4,454, nnz(L) = 670,000): a fresh factorization 70 ms, a solve
+//      with the factor and two products with A 1 ms, one row addition/deletion 0.2 ms. So every
+//      variable that joins an active set and is released again costs two updates, and a step is
+//      worth only five of them: the cap trades more, cheaper steps (88 on spot instead of 87)
+//      for far fewer wasted updates (607 instead of 3,009). One thread, weights only: spot
+//      1.16 -> 0.43 s, tyra 3.10 -> 1.40 s, bunny 6.64 -> 2.53 s against no cap (--qp-cap 0;
+//      the unconstrained solution's negative region is 7 times spot's final active set).
+//      libigl's active set refactorizes every step.
 //   2. PDAS is not guaranteed to converge for A that is not an M-matrix (Q is not) and can cycle.
 //      Every active set visited is remembered; on a repeat (a cycle) or after maxIterations/2
 //      steps, the solver switches to a Mehrotra predictor-corrector primal-dual interior point
@@ -155,6 +164,28 @@ class ActiveSetFactor {
 
   /// Starts from a copy of another factor of the same matrix (all variables free).
   bool copyFrom(const ActiveSetFactor& base) {
+    const cholmod_factor* B = base.L_;
+    if (L_ && B && !L_->is_super && !B->is_super && L_->n == B->n && L_->nzmax >= B->nzmax &&
+        L_->xtype == B->xtype && L_->itype == CHOLMOD_INT && B->itype == CHOLMOD_INT) {
+      // Overwrite in place, keeping this factor's storage (at least as large: row additions
+      // move grown columns to the end of it). A fresh cholmod_copy_factor means new pages and
+      // then reallocations as the columns grow again: on spot that was 24 ms per copy and half
+      // of the update time.
+      const std::size_t n = B->n, nz = B->nzmax;
+      std::memcpy(L_->p, B->p, (n + 1) * sizeof(int));
+      std::memcpy(L_->i, B->i, nz * sizeof(int));
+      std::memcpy(L_->x, B->x, nz * sizeof(double));
+      std::memcpy(L_->nz, B->nz, n * sizeof(int));
+      std::memcpy(L_->next, B->next, (n + 2) * sizeof(int));
+      std::memcpy(L_->prev, B->prev, (n + 2) * sizeof(int));
+      std::memcpy(L_->Perm, B->Perm, n * sizeof(int));
+      std::memcpy(L_->ColCount, B->ColCount, n * sizeof(int));
+      L_->minor = B->minor;
+      L_->ordering = B->ordering;
+      L_->is_ll = B->is_ll;
+      L_->is_monotonic = B->is_monotonic;
+      return true;
+    }
     if (L_) cholmod_free_factor(&L_, &cm_);
     L_ = cholmod_copy_factor(base.L_, &cm_);
     return L_ != nullptr && cm_.status == CHOLMOD_OK;
@@ -262,6 +293,43 @@ double residualWithGradient(const Eigen::VectorXd& g, const Eigen::VectorXd& sca
     r = std::max({r, viol, std::abs(xi - step)});
   }
   return r;
+}
+
+// How far x lies below lo (negative: above it), relative to max(1, |lo|); likewise above hi.
+double belowLo(double x, double lo) {
+  return std::isfinite(lo) ? (lo - x) / std::max(1.0, std::abs(lo)) : -HUGE_VAL;
+}
+double aboveHi(double x, double hi) {
+  return std::isfinite(hi) ? (x - hi) / std::max(1.0, std::abs(hi)) : -HUGE_VAL;
+}
+
+// The bound a free variable would join when its violation exceeds eps: -1 (lo), +1 (hi), 0.
+signed char violatedBound(double x, double lo, double hi, double eps) {
+  return belowLo(x, lo) > eps ? -1 : aboveHi(x, hi) > eps ? 1 : 0;
+}
+
+// The violation a free variable needs to join an active set in one PDAS step: at least `frac`
+// of the largest violation, at least `floor`, and, when `cap` > 0, among the `cap` largest.
+// `viol` is scratch space.
+double additionThreshold(const Eigen::VectorXd& x, const std::vector<signed char>& state,
+                         const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, double frac, int cap,
+                         double floor, std::vector<double>& viol) {
+  auto violation = [&](Eigen::Index i) {
+    return std::max(belowLo(x(i), lo(i)), aboveHi(x(i), hi(i)));
+  };
+  double maxViol = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (state[i] == 0) maxViol = std::max(maxViol, violation(i));
+  double eps = std::max(floor, frac * maxViol);
+  if (cap <= 0) return eps;
+  viol.clear();
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (state[i] == 0 && violation(i) > eps) viol.push_back(violation(i));
+  if (viol.size() > static_cast<std::size_t>(cap)) {
+    std::nth_element(viol.begin(), viol.begin() + (cap - 1), viol.end(), std::greater<double>());
+    eps = std::nextafter(viol[cap - 1], 0.0);  // the cap-th largest still joins
+  }
+  return eps;
 }
 
 }  // namespace
@@ -373,7 +441,7 @@ struct BoxQPSolver::Impl {
   // the sets repeat (converged), 0 when they cycle or the step budget is spent, -1 on failure.
   int pdas(const Eigen::VectorXd& c, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
            std::vector<signed char>& state, Eigen::VectorXd& x, int maxSteps, int& steps,
-           double tol, std::string& why) {
+           double tol, int firstCap, std::string& why) {
     const Eigen::Index n = x.size();
     const Eigen::VectorXd cp = perm * c, lop = perm * lo, hip = perm * hi;
     std::vector<signed char> sp(n);
@@ -387,7 +455,10 @@ struct BoxQPSolver::Impl {
     };
     Eigen::VectorXd xs(n), r(n), g(n), xp(n), sc(n);
     std::vector<int> toActive, toFree;
-    bool fresh = true;  // factor must be built from sp
+    std::vector<double> viol;
+    int cap = firstCap;         // at most this many additions per step (0: no limit)
+    std::size_t lastAdded = 0;  // additions of the previous step
+    bool fresh = true;          // factor must be built from sp
     int rc = 0;
     for (;;) {
       if (!seen.insert(signature()).second) {
@@ -449,20 +520,14 @@ struct BoxQPSolver::Impl {
       const double epsg = settle * tol;  // times sc(i)
       // damped additions: only variables violating by at least addFraction of the largest
       // violation join an active set (all of them once the violations are tiny)
-      double maxViol = 0.0;
-      for (Eigen::Index i = 0; i < n; ++i)
-        if (sp[i] == 0) maxViol = std::max({maxViol, lop(i) - xp(i), xp(i) - hip(i)});
-      const double epsx = std::max(settle * tol, addFraction * maxViol);
+      const double epsx = additionThreshold(xp, sp, lop, hip, addFraction, cap, settle * tol, viol);
       toActive.clear();
       toFree.clear();
       bool switched = false;
       for (Eigen::Index i = 0; i < n; ++i) {
         signed char s = sp[i];
         if (s == 0) {
-          if (xp(i) < lop(i) - epsx * std::max(1.0, std::abs(lop(i))))
-            s = -1;
-          else if (xp(i) > hip(i) + epsx * std::max(1.0, std::abs(hip(i))))
-            s = 1;
+          s = violatedBound(xp(i), lop(i), hip(i), epsx);
         } else if (s < 0 && g(i) < -epsg * sc(i)) {
           s = 0;
         } else if (s > 0 && g(i) > epsg * sc(i)) {
@@ -486,6 +551,14 @@ struct BoxQPSolver::Impl {
       if (toActive.empty() && toFree.empty() && !switched) {
         rc = 1;
         break;
+      }
+      // The cap doubles while the additions hold (a step releases at most a quarter of the
+      // previous step's), and halves when they do not.
+      if (firstCap > 0) {
+        const int added = static_cast<int>(toActive.size());
+        cap = toFree.size() * 4 <= lastAdded ? std::max(firstCap, 2 * added)
+                                             : std::max(firstCap, added / 2);
+        lastAdded = toActive.size();
       }
       // few changes: modify the factor; many: refactorize (cheaper than thousands of updates)
       const std::size_t changes = toActive.size() + toFree.size();
@@ -678,19 +751,23 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
   if (kktResidual(s.A, c, lo, hi, x) <= 1e-3 * opt.tolerance) return finish("warm start optimal");
 
   s.addFraction = opt.addFraction;
+  // the first active set: what the first step from an empty one would add (the warm start's
+  // worst violators, as the damping and the cap allow), saving that step's solve
   std::vector<signed char> state(n, 0);
-  double maxViol = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) maxViol = std::max({maxViol, lo(i) - x(i), x(i) - hi(i)});
-  const double cut = s.addFraction * maxViol;
-  for (Eigen::Index i = 0; i < n; ++i)
-    state[i] = x(i) < lo(i) - cut ? -1 : x(i) > hi(i) + cut ? 1 : 0;
+  {
+    std::vector<double> scratch;
+    const double cut =
+        additionThreshold(x, state, lo, hi, opt.addFraction, opt.addCap, 0.0, scratch);
+    for (Eigen::Index i = 0; i < n; ++i) state[i] = violatedBound(x(i), lo(i), hi(i), cut);
+  }
   std::string why;
   const int pdasBudget = std::max(1, opt.maxIterations / 2);
   int rc = 0;
   if (opt.interiorPointFirst)
     why = "interior point requested";
   else
-    rc = s.pdas(c, lo, hi, state, x, pdasBudget, res.pdasIterations, opt.tolerance, why);
+    rc =
+        s.pdas(c, lo, hi, state, x, pdasBudget, res.pdasIterations, opt.tolerance, opt.addCap, why);
   if (rc == 1) {
     const double r = kktResidual(s.A, c, lo, hi, x);
     if (r <= opt.tolerance) return finish("primal-dual active set converged");
@@ -700,7 +777,7 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
   // fallback: interior point, then polish with PDAS from its active sets
   const std::string pdasWhy = why;
   Eigen::VectorXd zl, zu;
-  const int ipmBudget = std::max(1, opt.maxIterations - res.pdasIterations);
+  const int ipmBudget = std::max(opt.maxIterations / 4, opt.maxIterations - res.pdasIterations);
   if (!s.ipm(c, lo, hi, x, zl, zu, ipmBudget, res.ipmIterations, opt.tolerance, why))
     return finish(pdasWhy + "; " + why);
   if (kktResidual(s.A, c, lo, hi, x) <= opt.tolerance)
@@ -715,7 +792,7 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
   }
   int polish = 0;
   s.addFraction = 0.0;  // near the solution: plain PDAS
-  rc = s.pdas(c, lo, hi, state, x, 50, polish, opt.tolerance, why);
+  rc = s.pdas(c, lo, hi, state, x, 50, polish, opt.tolerance, 0, why);
   s.addFraction = opt.addFraction;
   res.pdasIterations += polish;
   if (rc == 1 && kktResidual(s.A, c, lo, hi, x) <= opt.tolerance)

@@ -11,14 +11,21 @@ namespace deform {
 
 /// min 1/2 x' A x + c' x  subject to  lo <= x <= hi, with A symmetric positive definite.
 struct BoxQPOptions {
-  double tolerance = 1e-8;  ///< relative KKT tolerance (see kktResidual)
-  int maxIterations = 200;  ///< factorizations per problem before giving up (reported, not silent)
+  double tolerance = 1e-8;   ///< relative KKT tolerance (see kktResidual)
+  int maxIterations = 1000;  ///< steps per problem before giving up (reported, not silent)
   /// Damping of the active-set additions: a step adds only the variables that violate their
   /// bound by at least this fraction of the largest violation (0: all violators, plain PDAS).
   /// Releasing is limited by how far multiplier information travels (a ring of vertices per
   /// step), adding is not, so adding cautiously avoids building a far too large active set that
   /// must then be released ring by ring. Measured on spot: 0 -> 0.7 halves the work.
   double addFraction = 0.7;
+  /// At most this many additions in the first step; the limit doubles after a step that
+  /// releases no more than a quarter of the previous step's additions and halves (not below
+  /// addCap) after one that releases more (0: no limit). A row addition or deletion of the
+  /// factor costs about a fifth of a solve, and additions that are released again are pure
+  /// waste, so many small steps beat a few big ones: on spot, tyra and bunny this cut the
+  /// factor updates 3 to 5 times (bench/bbw/RESULTS.md).
+  int addCap = 4;
   /// Skip the active-set phase: interior point from the start, then the active-set polish.
   /// A second, independent path to the same minimizer (tests and benchmarks compare them).
   bool interiorPointFirst = false;

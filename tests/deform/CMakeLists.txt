@@ -19,15 +19,18 @@ if(TARGET scadform)
 endif()
 
 # --- weights engineer: operators, weights, BBW, LBS, file formats (test_op_*, test_weights*,
-# test_bbw*, test_lbs*, test_formats*), and the weights/deform CLI script.
+# test_bbw*, test_lbs*, test_formats*, test_qp*), and the weights/deform CLI script.
 file(GLOB deform_weights_tests CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/test_op_*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/test_weights*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/test_bbw*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/test_lbs*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/test_formats*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_formats*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_qp*.cpp)
 add_executable(deform_weights_tests ${deform_weights_tests})
 target_link_libraries(deform_weights_tests PRIVATE scad_deform GTest::gtest_main)
+# test_qp_solver.cpp tests the library's internal QP solver (deform/src/qp_solver.h) directly
+target_include_directories(deform_weights_tests PRIVATE ${PROJECT_SOURCE_DIR}/deform/src)
 target_compile_definitions(deform_weights_tests PRIVATE
   SCADFORM_SHARED_DIR="${SCADFORM_SHARED_DIR}")
 gtest_discover_tests(deform_weights_tests DISCOVERY_TIMEOUT 60)

@@ -165,9 +165,11 @@ TEST(BBWInvariants, SpotTetGenBoundsAndNoBounds) {
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
             << " s, " << rep.iterations << " iterations, KKT " << rep.kkt_residual << "\n";
   expectInvariants(m, W, rep);
-  // the undamped active-set path reaches the same solution (a converged-solution check)
+  // the plain active-set path (no damping, no cap on additions) reaches the same solution (a
+  // converged-solution check)
   BBWOptions plain;
   plain.add_fraction = 0.0;
+  plain.add_cap = 0;
   Eigen::MatrixXd Wp;
   SolveReport rp;
   ASSERT_TRUE(bbwWeights(m.mesh.V, m.mesh.T, m.hc, plain, Wp, rp)) << rp.message;

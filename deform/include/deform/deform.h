@@ -277,14 +277,17 @@ struct SolveReport {
 };
 
 struct BBWOptions {
-  bool bounds = true;       ///< 0 <= w <= 1 (false: the homework's question 3.1)
-  bool normalize = true;    ///< rows sum to 1 afterwards (false: question 3.2)
-  double tolerance = 1e-8;  ///< relative KKT tolerance
-  int max_iterations = 200;
-  int threads = 0;  ///< 0: std::thread::hardware_concurrency()
+  bool bounds = true;         ///< 0 <= w <= 1 (false: the homework's question 3.1)
+  bool normalize = true;      ///< rows sum to 1 afterwards (false: question 3.2)
+  double tolerance = 1e-8;    ///< relative KKT tolerance
+  int max_iterations = 1000;  ///< active-set + interior-point steps per handle
+  int threads = 0;            ///< 0: std::thread::hardware_concurrency()
   /// Active-set damping of the QP solver (qp_solver.h, BoxQPOptions::addFraction); 0 is plain
   /// primal-dual active set. Any value gives the same solution, at a different cost.
   double add_fraction = 0.7;
+  /// At most this many active-set additions in a solve's first step, adapted per step
+  /// (BoxQPOptions::addCap); 0: no limit. Any value gives the same solution, at a different cost.
+  int add_cap = 4;
   /// true: solve each handle by the interior point method followed by an active-set polish
   /// instead of the active-set method (an independent path to the same minimizer).
   bool interior_point = false;
