@@ -443,7 +443,8 @@ bool Evaluator::iterate(const Value& v, const ast::Location& loc, F&& f) {
 
 namespace {
 // Number-number binary operators (all but And/Or); false for an operator that is not one.
-inline bool numericBinary(ast::Op op, double x, double y, Value& out) {
+__attribute__((always_inline)) inline bool numericBinary(ast::Op op, double x, double y,
+                                                         Value& out) {
   switch (op) {
     case ast::Op::Add:
       out = Value(x + y);

@@ -84,13 +84,14 @@ class Value {
       o.type_ = ValueType::Undef;
     }
   }
+  // Both assignments read the source before releasing the old payload: `o` may live inside
+  // it (v = v.vec()[0]).
   Value& operator=(const Value& o) {
-    // Take the new reference first: releasing the old payload may destroy `o`.
     ValueType t = o.type_;
     bool owns = o.owns_;
     Bits bits = o.bits_;
     if (owns) ++bits.payload->refs;
-    Value old(std::move(*this));
+    if (owns_ && --bits_.payload->refs == 0) destroyPayload();
     type_ = t;
     owns_ = owns;
     bits_ = bits;
@@ -98,12 +99,15 @@ class Value {
   }
   Value& operator=(Value&& o) noexcept {
     if (this == &o) return *this;
-    Value old(std::move(*this));
-    type_ = o.type_;
-    owns_ = o.owns_;
-    bits_ = o.bits_;
+    ValueType t = o.type_;
+    bool owns = o.owns_;
+    Bits bits = o.bits_;
     o.owns_ = false;
     o.type_ = ValueType::Undef;
+    if (owns_ && --bits_.payload->refs == 0) destroyPayload();
+    type_ = t;
+    owns_ = owns;
+    bits_ = bits;
     return *this;
   }
   ~Value() {
