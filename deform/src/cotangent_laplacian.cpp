@@ -98,7 +98,9 @@ Eigen::SparseMatrix<double> cotangentLaplacian(const Eigen::MatrixXd& V,
   Eigen::SparseMatrix<double> L(n, n);
   Triplets trip;
   if (Ele.cols() == 4) {
-    trip.reserve(Ele.rows() * 12);
+    // off-diagonal entries per tet, the diagonal summed densely (L_ii = -sum_j L_ij)
+    std::vector<double> diag(n, 0.0);
+    trip.reserve(Ele.rows() * 12 + n);
     for (Eigen::Index t = 0; t < Ele.rows(); ++t) {
       const int v[4] = {Ele(t, 0), Ele(t, 1), Ele(t, 2), Ele(t, 3)};
       const std::array<double, 6> d = {sqDist(V, v[0], v[1]), sqDist(V, v[0], v[2]),
@@ -110,9 +112,10 @@ Eigen::SparseMatrix<double> cotangentLaplacian(const Eigen::MatrixXd& V,
         for (int b = 0; b < 4; ++b)
           if (a != b) {
             trip.emplace_back(v[a], v[b], K[a][b]);
-            trip.emplace_back(v[a], v[a], -K[a][b]);
+            diag[v[a]] -= K[a][b];
           }
     }
+    for (int i = 0; i < n; ++i) trip.emplace_back(i, i, diag[i]);
   } else if (Ele.cols() == 3) {
     trip.reserve(Ele.rows() * 12);
     for (Eigen::Index f = 0; f < Ele.rows(); ++f) {

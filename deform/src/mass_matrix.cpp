@@ -4,6 +4,7 @@
 // |T| the unsigned volume (area), so trace(M) is the mesh volume (area). Q is the discrete
 // biharmonic energy's Hessian of bounded biharmonic weights (Jacobson et al. 2011).
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -44,16 +45,61 @@ Eigen::SparseMatrix<double> massMatrix(const Eigen::MatrixXd& V, const Eigen::Ma
 
 Eigen::SparseMatrix<double> bilaplacian(const Eigen::SparseMatrix<double>& L,
                                         const Eigen::SparseMatrix<double>& M) {
+  using SpMat = Eigen::SparseMatrix<double>;
+  const Eigen::Index n = L.rows();
   Eigen::VectorXd inv(M.rows());
   for (Eigen::Index i = 0; i < M.rows(); ++i) {
     const double m = M.coeff(i, i);
     inv(i) = m > 0.0 ? 1.0 / m : 0.0;  // isolated vertices: no energy
   }
-  Eigen::SparseMatrix<double> MiL = inv.asDiagonal() * L;
-  Eigen::SparseMatrix<double> Q = (L * MiL).pruned();
-  // L M^-1 L is symmetric in exact arithmetic; make it so in floating point too
-  Eigen::SparseMatrix<double> Qt = Q.transpose();
-  return 0.5 * (Q + Qt);
+  SpMat Lc = L;  // compressed, sorted columns (L is symmetric: column k is row k)
+  Lc.makeCompressed();
+  const int* outer = Lc.outerIndexPtr();
+  const int* inner = Lc.innerIndexPtr();
+  const double* val = Lc.valuePtr();
+  // Column j of Q: sum over k in column j of (L_ik * L_kj) * inv_k, accumulated densely. The
+  // terms of Q_ij and Q_ji are the same products, added in the same (increasing k) order, so Q
+  // comes out exactly symmetric. A symbolic pass sizes the columns first.
+  std::vector<int> mark(n, -1), colStart(n + 1, 0);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    int count = 0;
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      const int k = inner[p];
+      for (int q = outer[k]; q < outer[k + 1]; ++q)
+        if (mark[inner[q]] != j) {
+          mark[inner[q]] = static_cast<int>(j);
+          ++count;
+        }
+    }
+    colStart[j + 1] = colStart[j] + count;
+  }
+  SpMat Q(n, n);
+  Q.resizeNonZeros(colStart[n]);
+  std::copy(colStart.begin(), colStart.end(), Q.outerIndexPtr());
+  std::vector<double> acc(n, 0.0);
+  std::fill(mark.begin(), mark.end(), -1);
+  int* qi = Q.innerIndexPtr();
+  double* qv = Q.valuePtr();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    int* rows = qi + colStart[j];
+    int count = 0;
+    for (int p = outer[j]; p < outer[j + 1]; ++p) {
+      const int k = inner[p];
+      const double lkj = val[p], dk = inv(k);
+      for (int q = outer[k]; q < outer[k + 1]; ++q) {
+        const int i = inner[q];
+        if (mark[i] != j) {
+          mark[i] = static_cast<int>(j);
+          rows[count++] = i;
+          acc[i] = 0.0;
+        }
+        acc[i] += (val[q] * lkj) * dk;
+      }
+    }
+    std::sort(rows, rows + count);
+    for (int a = 0; a < count; ++a) qv[colStart[j] + a] = acc[rows[a]];
+  }
+  return Q.pruned();
 }
 
 }  // namespace deform
