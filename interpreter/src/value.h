@@ -1,8 +1,8 @@
 // Values of the OpenSCAD language and their operations, with OpenSCAD 2021.01's rules.
 //
-// A Value is small (a tag, a double, one shared pointer). Strings, vectors and ranges are
-// immutable and shared: copying a Value never copies the elements, which is what makes
-// list-heavy programs fast.
+// A Value is 16 bytes: a tag and either a double or a pointer to a reference-counted payload.
+// Strings, vectors and ranges are immutable and shared: copying a Value never copies the
+// elements, which is what makes list-heavy programs fast.
 #pragma once
 
 #include <cstdint>
