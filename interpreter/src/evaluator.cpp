@@ -49,14 +49,17 @@ uint64_t printedElementCount(uint64_t n) {
   return steps & max32;
 }
 
-// fmod, exact and faster for integers below 2^52 (then every step is exact arithmetic).
+// fmod, exact and faster for integers below 2^52: their remainder in 64-bit integers is
+// fmod's result (sign of the dividend; a zero keeps the dividend's sign). The integer tests
+// are conversions, not std::trunc, which is a libm call without SSE4.1.
 double fastFmod(double x, double y) {
   const double limit = 4503599627370496.0;  // 2^52
-  if (std::fabs(x) < limit && std::fabs(y) < limit && y != 0 && x == std::trunc(x) &&
-      y == std::trunc(y)) {
-    double r = x - std::trunc(x / y) * y;
-    if (std::fabs(r) >= std::fabs(y) || (r != 0 && (r < 0) != (x < 0))) return std::fmod(x, y);
-    return r == 0 ? std::copysign(0.0, x) : r;
+  if (x > -limit && x < limit && y > -limit && y < limit) {
+    int64_t xi = static_cast<int64_t>(x), yi = static_cast<int64_t>(y);
+    if (static_cast<double>(xi) == x && static_cast<double>(yi) == y && yi != 0) {
+      int64_t r = xi % yi;
+      return r == 0 ? std::copysign(0.0, x) : static_cast<double>(r);
+    }
   }
   return std::fmod(x, y);
 }

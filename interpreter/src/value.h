@@ -86,7 +86,7 @@ class Value {
   }
   // Both assignments read the source before releasing the old payload: `o` may live inside
   // it (v = v.vec()[0]).
-  Value& operator=(const Value& o) {
+  __attribute__((always_inline)) Value& operator=(const Value& o) {
     ValueType t = o.type_;
     bool owns = o.owns_;
     Bits bits = o.bits_;
@@ -97,7 +97,7 @@ class Value {
     bits_ = bits;
     return *this;
   }
-  Value& operator=(Value&& o) noexcept {
+  __attribute__((always_inline)) Value& operator=(Value&& o) noexcept {
     if (this == &o) return *this;
     ValueType t = o.type_;
     bool owns = o.owns_;
@@ -110,7 +110,7 @@ class Value {
     bits_ = bits;
     return *this;
   }
-  ~Value() {
+  __attribute__((always_inline)) ~Value() {
     if (owns_ && --bits_.payload->refs == 0) destroyPayload();
   }
   static Value undef() { return Value(); }
