@@ -10,19 +10,4 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd -P)
 cd "$here"
 . ./common.sh
-command -v openscad >/dev/null || { echo "regenerate.sh: openscad is not on PATH" >&2; exit 2; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-if [ $# -gt 0 ]; then files=("$@"); else files=(*.scad); fi
-n=0
-for f in "${files[@]}"; do
-  f=${f##*/}
-  [ -f "$f" ] || { echo "regenerate.sh: no corpus file $f" >&2; exit 2; }
-  dump_run openscad openscad "$f" "$tmp"
-  base=${f%.scad}
-  cp "$tmp/out.csg" "$base.expected.csg"
-  cp "$tmp/out.stderr" "$base.expected.stderr"
-  cp "$tmp/rc" "$base.expected.rc"
-  n=$((n + 1))
-done
-echo "regenerated $n expected files with $(openscad --version 2>&1)"
+corpus_regenerate dump_run "csg stderr rc" "$@"

@@ -7,6 +7,9 @@
 #                     every occurrence of the absolute path "DIR/" is removed (so a message that
 #                     names a file absolutely reads the same on every machine), then the trailing
 #                     lines that hold only whitespace are dropped. Every other byte is kept.
+# Also sources tests/lib/corpus.sh (corpus_regenerate, corpus_live).
+
+. "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)/../lib/corpus.sh"
 
 lang_args() {
   LANG_ARGS=()
