@@ -10,20 +10,18 @@ expect() { # expect NAME GOT WANT
     printf 'FAIL %s\n  got:  %q\n  want: %q\n' "$1" "$2" "$3"
   fi
 }
-got=$(printf 'ECHO: 1\n\n  \n\t\n' | lang_normalize /x | od -c)
-expect "trailing blank lines dropped" "$got" "$(printf 'ECHO: 1\n' | od -c)"
-got=$(printf 'a\n\nb\n\n' | lang_normalize /x | od -c)
-expect "inner blank lines kept" "$got" "$(printf 'a\n\nb\n' | od -c)"
-got=$(printf 'ECHO: 1   \n' | lang_normalize /x | od -c)
-expect "trailing spaces on a line kept" "$got" "$(printf 'ECHO: 1   \n' | od -c)"
+# normalized NAME INPUT WANT: lang_normalize of `printf INPUT` is, byte for byte, `printf WANT`.
+normalized() {
+  expect "$1" "$(printf "$2" | lang_normalize /x | od -c)" "$(printf "$3" | od -c)"
+}
+normalized "trailing blank lines dropped" 'ECHO: 1\n\n  \n\t\n' 'ECHO: 1\n'
+normalized "inner blank lines kept" 'a\n\nb\n\n' 'a\n\nb\n'
+normalized "trailing spaces on a line kept" 'ECHO: 1   \n' 'ECHO: 1   \n'
+normalized "missing final newline added" 'no newline at end' 'no newline at end\n'
+normalized "empty stays empty" '' ''
+normalized "only blank lines become empty" '\n\n' ''
 got=$(printf 'in file /abs/dir/lib/a.scad, /abs/dir/b /abs/dirx\n' | lang_normalize /abs/dir)
 expect "absolute paths removed" "$got" "in file lib/a.scad, b /abs/dirx"
-got=$(printf 'no newline at end' | lang_normalize /x | od -c)
-expect "missing final newline added" "$got" "$(printf 'no newline at end\n' | od -c)"
-got=$(printf '' | lang_normalize /x | wc -c)
-expect "empty stays empty" "$got" "0"
-got=$(printf '\n\n' | lang_normalize /x | wc -c)
-expect "only blank lines become empty" "$got" "0"
 got=$(printf 'a\0b\n' | lang_normalize /x | wc -c)
 expect "a line with a NUL survives" "$((got >= 3))" "1"
 tmp=$(mktemp -d)
