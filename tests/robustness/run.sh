@@ -78,9 +78,8 @@ truncated)
   done
   ;;
 malformed)
-  cd "$tmp/in" || exit 2
-  n=0
-  add() { n=$((n + 1)); printf "%b" "$2" >"m-$1.scad"; }
+  # add NAME TEXT: the input m-NAME.scad, TEXT with printf %b escapes
+  add() { printf "%b" "$2" >"m-$1.scad"; }
   add empty ''
   add newline '\n'
   add only_semicolons ';;;;'
@@ -159,10 +158,9 @@ malformed)
   check "cli: empty file name" "" -o "$tmp/out/x.echo"
   ;;
 deep)
-  cd "$tmp/in" || exit 2
   N=10000
-  n=0
-  add() { n=$((n + 1)); printf "%s\n" "$2" >"d-$1.scad"; }
+  # add NAME TEXT: the input d-NAME.scad, TEXT as it is and a newline
+  add() { printf "%s\n" "$2" >"d-$1.scad"; }
   add parens "echo($(rep $N '(')1$(rep $N ')'));"
   add brackets "echo($(rep $N '[')1$(rep $N ']'));"
   add blocks "$(rep $N '{')echo(1);$(rep $N '}')"
