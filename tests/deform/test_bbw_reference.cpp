@@ -65,6 +65,17 @@ void expectInvariants(const Meshed& m, const Eigen::MatrixXd& W, const SolveRepo
   for (int j = 0; j < W.cols(); ++j) EXPECT_GT(W.col(j).sum(), 1.0);
 }
 
+// BBW weights of M and their largest difference from the homework's reference weights (an LBS
+// matrix file) of the same shape.
+void bbwAgainstReference(const TetMesh& M, const HandleConstraints& hc, const std::string& ref,
+                         Eigen::MatrixXd& W, SolveReport& rep, double& diff) {
+  ASSERT_TRUE(bbwWeights(M.V, M.T, hc, BBWOptions(), W, rep)) << rep.message;
+  const Eigen::MatrixXd R = referenceWeights(ref);
+  ASSERT_EQ(R.rows(), W.rows());
+  ASSERT_EQ(R.cols(), W.cols());
+  diff = (W - R).cwiseAbs().maxCoeff();
+}
+
 }  // namespace
 
 TEST(BBWReference, CubeVoxelFiveSplit) {
@@ -82,11 +93,8 @@ TEST(BBWReference, CubeVoxelFiveSplit) {
   EXPECT_EQ(hc.b.size(), 3);
   Eigen::MatrixXd W;
   SolveReport rep;
-  ASSERT_TRUE(bbwWeights(M.V, M.T, hc, BBWOptions(), W, rep)) << rep.message;
-  const Eigen::MatrixXd R = referenceWeights(ref);
-  ASSERT_EQ(R.rows(), W.rows());
-  ASSERT_EQ(R.cols(), W.cols());
-  const double diff = (W - R).cwiseAbs().maxCoeff();
+  double diff = 0;
+  ASSERT_NO_FATAL_FAILURE(bbwAgainstReference(M, hc, ref, W, rep, diff));
   std::cout << "cube voxel BBW: max |W - reference| = " << diff << "\n";
   EXPECT_LT(diff, 1e-5);
 }
@@ -113,11 +121,8 @@ TEST(BBWReference, FrameFixedMeshHomeworkRule) {
   EXPECT_NE(hc.warnings[0].find("point handle 0"), std::string::npos) << hc.warnings[0];
   Eigen::MatrixXd W;
   SolveReport rep;
-  ASSERT_TRUE(bbwWeights(M.V, M.T, hc, BBWOptions(), W, rep)) << rep.message;
-  const Eigen::MatrixXd R = referenceWeights(ref);
-  ASSERT_EQ(R.rows(), W.rows());
-  ASSERT_EQ(R.cols(), W.cols());
-  const double diff = (W - R).cwiseAbs().maxCoeff();
+  double diff = 0;
+  ASSERT_NO_FATAL_FAILURE(bbwAgainstReference(M, hc, ref, W, rep, diff));
   std::cout << "frame BBW: max |W - reference| = " << diff << " (" << rep.message << ")\n";
   EXPECT_LT(diff, 1e-4);
   EXPECT_EQ(W.col(0).cwiseAbs().maxCoeff(), 0.0);
