@@ -82,6 +82,21 @@ bool parseInt(const std::string& s, long long& v) {
   return end == s.c_str() + s.size() && errno == 0;
 }
 
+bool parseNumbers(const std::string& line, const std::string& path, int lineNo,
+                  std::vector<double>& vals, std::string& error) {
+  std::istringstream ls(line);
+  std::string tok;
+  while (ls >> tok) {
+    double v;
+    if (!parseDouble(tok, v)) {
+      error = path + ":" + std::to_string(lineNo) + ": expected a number, got '" + tok + "'";
+      return false;
+    }
+    vals.push_back(v);
+  }
+  return true;
+}
+
 bool Tokens::number(double& v, std::string& error, const char* what) {
   if (done()) {
     error = where() + ": unexpected end of file, expected " + what;

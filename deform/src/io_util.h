@@ -48,6 +48,11 @@ class Tokens {
 bool parseDouble(const std::string& s, double& v);
 bool parseInt(const std::string& s, long long& v);
 
+/// Appends the whitespace-separated numbers of one line to `vals`; false with
+/// "PATH:LINE: expected a number, got 'TOKEN'" at the first token that is not a finite number.
+bool parseNumbers(const std::string& line, const std::string& path, int lineNo,
+                  std::vector<double>& vals, std::string& error);
+
 /// Output file written to `path.tmp.<pid>` and renamed onto `path` by commit(); removed if
 /// never committed. "-" writes to stdout.
 class OutFile {

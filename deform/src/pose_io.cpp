@@ -20,17 +20,8 @@ bool parsePose(const std::string& text, const std::string& name, int handles, Po
     ++lineNo;
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
-    std::istringstream ls(line);
-    std::string tok;
     std::vector<double> vals;
-    while (ls >> tok) {
-      double v;
-      if (!io::parseDouble(tok, v)) {
-        error = name + ":" + std::to_string(lineNo) + ": expected a number, got '" + tok + "'";
-        return false;
-      }
-      vals.push_back(v);
-    }
+    if (!io::parseNumbers(line, name, lineNo, vals, error)) return false;
     if (vals.empty()) continue;
     if (vals.size() != 3 && vals.size() != 12) {
       error = name + ":" + std::to_string(lineNo) + ": a pose line holds 3 numbers (translation) " +

@@ -47,17 +47,8 @@ bool readTable(const std::string& path, Eigen::MatrixXd& A, std::string& error) 
   int lineNo = 0;
   while (std::getline(in, line)) {
     ++lineNo;
-    std::istringstream ls(line);
-    std::string tok;
     std::vector<double> vals;
-    while (ls >> tok) {
-      double v;
-      if (!io::parseDouble(tok, v)) {
-        error = path + ":" + std::to_string(lineNo) + ": expected a number, got '" + tok + "'";
-        return false;
-      }
-      vals.push_back(v);
-    }
+    if (!io::parseNumbers(line, path, lineNo, vals, error)) return false;
     if (vals.empty()) continue;
     if (!rows.empty() && vals.size() != rows[0].size()) {
       error = path + ":" + std::to_string(lineNo) + ": " + std::to_string(vals.size()) +
@@ -106,19 +97,11 @@ int readDmat(const std::string& path, const std::string& text, Eigen::MatrixXd& 
       cols < 0 || rows < 0)
     return 0;
   std::vector<double> vals;
-  std::string line, tok;
+  std::string line;
   int lineNo = 1;
   while (std::getline(in, line)) {
     ++lineNo;
-    std::istringstream ls(line);
-    while (ls >> tok) {
-      double v;
-      if (!io::parseDouble(tok, v)) {
-        error = path + ":" + std::to_string(lineNo) + ": expected a number, got '" + tok + "'";
-        return -1;
-      }
-      vals.push_back(v);
-    }
+    if (!io::parseNumbers(line, path, lineNo, vals, error)) return -1;
   }
   // a two-column table whose first row happens to be integers is not a dmat
   if (static_cast<long long>(vals.size()) != cols * rows) return 0;
