@@ -96,6 +96,40 @@ bool parseInteger(const std::string& s, long& v) {
   return !s.empty() && end == s.c_str() + s.size();
 }
 
+bool optionValue(int argc, char** argv, int& i, std::string& v) {
+  if (i + 1 >= argc) return false;
+  v = argv[++i];
+  return true;
+}
+
+int parseInputOption(int argc, char** argv, int& i, const char* usageText, deform::InputSpec& in) {
+  const std::string a = argv[i];
+  auto value = [&](std::string& v) { return optionValue(argc, argv, i, v); };
+  std::string v;
+  long n;
+  if (a == "--vertices") {
+    if (!value(in.verticesPath)) return usage(usageText, "--vertices needs a file name");
+  } else if (a == "--tets") {
+    if (!value(in.tetsPath)) return usage(usageText, "--tets needs a file name");
+  } else if (a == "--switches") {
+    if (!value(in.tetgen.switches)) return usage(usageText, "--switches needs a value");
+  } else if (a == "--max-faces") {
+    if (!value(v) || !parseInteger(v, n) || n < 0 || n > 100000000)
+      return usage(usageText, "--max-faces needs a non-negative integer (0: never simplify)");
+    in.tetgen.maxFaces = static_cast<int>(n);
+  } else if (a == "--voxel-split") {
+    if (!value(v) || !parseInteger(v, n) || (n != 5 && n != 6))
+      return usage(usageText, "--voxel-split must be 5 or 6");
+    in.voxelSplit = static_cast<int>(n);
+  } else if (a == "--voxel") {
+    if (!value(v) || !parseNumber(v, in.voxelDx) || !(in.voxelDx > 0))
+      return usage(usageText, "--voxel needs a positive voxel size");
+  } else {
+    return -1;
+  }
+  return 0;
+}
+
 deform::HandleGeometry geometryOf(const deform::Handles& H) {
   std::vector<int> map(H.C.rows(), -1), rows;
   auto use = [&](int c) {

@@ -24,6 +24,16 @@ deform::HandleGeometry geometryOf(const deform::Handles& H);
 /// Prints "scadform: PROBLEM" and the subcommand's usage text to stderr; returns exit code 2.
 int usage(const char* text, const std::string& problem);
 
+/// The value of the option argv[i]: argv[i + 1] into `v`, leaving i on it; false when argv[i] is
+/// the last argument.
+bool optionValue(int argc, char** argv, int& i, std::string& v);
+
+/// The mesh-input options of the mesh subcommands (tetra, weights, deform): --vertices V,
+/// --tets T, --switches S, --max-faces N, --voxel-split 5|6, --voxel D. When argv[i] is one of
+/// them, stores its value (argv[i + 1]) in `in`, leaves i on that value and returns 0, or prints
+/// the problem with `usageText` and returns 2; returns -1 when argv[i] is none of them.
+int parseInputOption(int argc, char** argv, int& i, const char* usageText, deform::InputSpec& in);
+
 /// A whole-string finite number / base-10 integer (no trailing characters).
 bool parseNumber(const std::string& s, double& v);
 bool parseInteger(const std::string& s, long& v);

@@ -37,36 +37,15 @@ int tetraCommand(int argc, char** argv) {
   deform::InputSpec in;
   std::string out, handlesPath;
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&](std::string& v) {
-      if (i + 1 >= argc) return false;
-      v = argv[++i];
-      return true;
-    };
-    std::string v;
+    const int input = parseInputOption(argc, argv, i, kTetraUsage, in);
+    if (input > 0) return input;
+    if (input == 0) continue;
+    const std::string a = argv[i];
     if (a == "-o" || a == "--output") {
-      if (!value(out)) return usage(kTetraUsage, "-o needs a file name");
-    } else if (a == "--switches") {
-      if (!value(in.tetgen.switches)) return usage(kTetraUsage, "--switches needs a value");
+      if (!optionValue(argc, argv, i, out)) return usage(kTetraUsage, "-o needs a file name");
     } else if (a == "--handles") {
-      if (!value(handlesPath)) return usage(kTetraUsage, "--handles needs a file name");
-    } else if (a == "--vertices") {
-      if (!value(in.verticesPath)) return usage(kTetraUsage, "--vertices needs a file name");
-    } else if (a == "--tets") {
-      if (!value(in.tetsPath)) return usage(kTetraUsage, "--tets needs a file name");
-    } else if (a == "--voxel-split") {
-      long n;
-      if (!value(v) || !parseInteger(v, n) || (n != 5 && n != 6))
-        return usage(kTetraUsage, "--voxel-split must be 5 or 6");
-      in.voxelSplit = int(n);
-    } else if (a == "--max-faces") {
-      long n;
-      if (!value(v) || !parseInteger(v, n) || n < 0 || n > 100000000)
-        return usage(kTetraUsage, "--max-faces needs a non-negative integer (0: never simplify)");
-      in.tetgen.maxFaces = int(n);
-    } else if (a == "--voxel") {
-      if (!value(v) || !parseNumber(v, in.voxelDx) || !(in.voxelDx > 0))
-        return usage(kTetraUsage, "--voxel needs a positive voxel size");
+      if (!optionValue(argc, argv, i, handlesPath))
+        return usage(kTetraUsage, "--handles needs a file name");
     } else if (a == "-h" || a == "--help") {
       std::cout << kTetraUsage;
       return 0;

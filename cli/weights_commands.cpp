@@ -50,12 +50,11 @@ struct Options {
 int parse(int argc, char** argv, bool deformCmd, Options& o) {
   const char* text = deformCmd ? kDeformUsage : kWeightsUsage;
   for (int i = 1; i < argc; ++i) {
+    const int input = parseInputOption(argc, argv, i, text, o.in);
+    if (input > 0) return input;
+    if (input == 0) continue;
     const std::string a = argv[i];
-    auto value = [&](std::string& v) {
-      if (i + 1 >= argc) return false;
-      v = argv[++i];
-      return true;
-    };
+    auto value = [&](std::string& v) { return optionValue(argc, argv, i, v); };
     std::string v;
     if (a == "-o" || a == "--output") {
       if (!value(o.out)) return usage(text, "-o needs a file name");
@@ -97,25 +96,6 @@ int parse(int argc, char** argv, bool deformCmd, Options& o) {
       if (!value(o.posePath)) return usage(text, "--pose needs a file name");
     } else if (deformCmd && a == "--weights") {
       if (!value(o.weightsPath)) return usage(text, "--weights needs a file name");
-    } else if (a == "--vertices") {
-      if (!value(o.in.verticesPath)) return usage(text, "--vertices needs a file name");
-    } else if (a == "--tets") {
-      if (!value(o.in.tetsPath)) return usage(text, "--tets needs a file name");
-    } else if (a == "--switches") {
-      if (!value(o.in.tetgen.switches)) return usage(text, "--switches needs a value");
-    } else if (a == "--max-faces") {
-      long n;
-      if (!value(v) || !parseInteger(v, n) || n < 0)
-        return usage(text, "--max-faces needs a non-negative integer (0: never simplify)");
-      o.in.tetgen.maxFaces = static_cast<int>(n);
-    } else if (a == "--voxel-split") {
-      long n;
-      if (!value(v) || !parseInteger(v, n) || (n != 5 && n != 6))
-        return usage(text, "--voxel-split must be 5 or 6");
-      o.in.voxelSplit = static_cast<int>(n);
-    } else if (a == "--voxel") {
-      if (!value(v) || !parseNumber(v, o.in.voxelDx) || !(o.in.voxelDx > 0))
-        return usage(text, "--voxel needs a positive voxel size");
     } else if (a == "-h" || a == "--help") {
       std::cout << text;
       return 0;
