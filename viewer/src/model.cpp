@@ -165,6 +165,25 @@ std::string HandleSet::key() const {
   return k.str();
 }
 
+bool writeViaTemporary(const std::string& path, const std::string& tmpSuffix,
+                       const std::function<bool(const std::string& tmp)>& write,
+                       const char* writeFailure, std::string& error) {
+  const std::string tmp = path + tmpSuffix;
+  if (!write(tmp)) {
+    error = path + ": " + writeFailure;
+    std::remove(tmp.c_str());
+    return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    error = path + ": " + ec.message();
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+
 bool writeHandles(const std::string& path, const deform::Handles& h, std::string& error) {
   std::ostringstream out;
   out.precision(17);
@@ -178,23 +197,13 @@ bool writeHandles(const std::string& path, const deform::Handles& h, std::string
     for (int r = 0; r < E->rows(); ++r) out << ' ' << (*E)(r, 0) << ' ' << (*E)(r, 1);
   }
   out << '\n';
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!(f << out.str())) {
-      error = path + ": cannot write";
-      std::remove(tmp.c_str());
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    error = path + ": " + ec.message();
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  return writeViaTemporary(
+      path, ".tmp",
+      [&](const std::string& tmp) {
+        std::ofstream f(tmp);
+        return bool(f << out.str());
+      },
+      "cannot write", error);
 }
 
 double snapHandlesToVertices(const Eigen::MatrixXd& V, deform::Handles& h) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,13 @@ struct HandleSet {
   /// A key identifying positions and structure, for the weight cache.
   std::string key() const;
 };
+
+/// Writes `path` through the temporary `path + tmpSuffix`: `write(tmp)` creates it (false when it
+/// could not), then it is renamed onto `path`. On failure the temporary is removed and `error`
+/// is "PATH: " followed by `writeFailure` (a failed write) or the rename's reason.
+bool writeViaTemporary(const std::string& path, const std::string& tmpSuffix,
+                       const std::function<bool(const std::string& tmp)>& write,
+                       const char* writeFailure, std::string& error);
 
 /// Writes handles in the homework's one-line format (temporary + rename).
 bool writeHandles(const std::string& path, const deform::Handles& h, std::string& error);

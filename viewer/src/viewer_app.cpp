@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -708,19 +707,12 @@ bool App::writeScreenshot(const std::string& path, std::string& error) {
   std::vector<unsigned char> flipped(pixels.size());
   for (int y = 0; y < fh; ++y)
     std::copy_n(&pixels[size_t(fh - 1 - y) * fw * 3], size_t(fw) * 3, &flipped[size_t(y) * fw * 3]);
-  const std::string tmp = path + ".tmp.png";
-  if (!stbi_write_png(tmp.c_str(), fw, fh, 3, flipped.data(), fw * 3)) {
-    error = path + ": cannot write PNG";
-    std::remove(tmp.c_str());
-    return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    error = path + ": " + ec.message();
-    return false;
-  }
-  return true;
+  return writeViaTemporary(
+      path, ".tmp.png",
+      [&](const std::string& tmp) {
+        return stbi_write_png(tmp.c_str(), fw, fh, 3, flipped.data(), fw * 3) != 0;
+      },
+      "cannot write PNG", error);
 }
 
 bool parseOnOff(const std::string& word, bool& out) {
