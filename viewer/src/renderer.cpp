@@ -62,17 +62,28 @@ out vec4 fragColor;
 void main() { fragColor = vec4(lineColor, 1.0); }
 )";
 
+// Whether the shader or program `object` has its `status` (GL_COMPILE_STATUS, GL_LINK_STATUS) set,
+// read with getStatus (glGetShaderiv, glGetProgramiv); if not, `error` is `failure` followed by
+// its info log (getLog: glGetShaderInfoLog, glGetProgramInfoLog).
+template <typename GetStatus, typename GetLog>
+bool succeeded(unsigned object, GLenum status, GetStatus getStatus, GetLog getLog,
+               const char* failure, std::string& error) {
+  int ok = 0;
+  getStatus(object, status, &ok);
+  if (ok) return true;
+  char log[2048];
+  getLog(object, sizeof log, nullptr, log);
+  error = failure + std::string(log);
+  return false;
+}
+
 unsigned compile(GLenum type, const std::string& source, std::string& error) {
   const unsigned s = glCreateShader(type);
   const char* text = source.c_str();
   glShaderSource(s, 1, &text, nullptr);
   glCompileShader(s);
-  int ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    error = std::string("shader compilation failed: ") + log;
+  if (!succeeded(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog,
+                 "shader compilation failed: ", error)) {
     glDeleteShader(s);
     return 0;
   }
@@ -90,14 +101,9 @@ unsigned link(const std::string& vs, const std::string& fs, std::string& error) 
   glLinkProgram(p);
   glDeleteShader(v);
   glDeleteShader(f);
-  int ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    error = std::string("shader link failed: ") + log;
+  if (!succeeded(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog,
+                 "shader link failed: ", error))
     return 0;
-  }
   return p;
 }
 
