@@ -133,13 +133,8 @@ int linearExtrudeSlices(const Polygon2& poly, const LinearExtrudeParams& p) {
   return 1;
 }
 
-PolyMesh linearExtrude(const Polygon2& poly, const LinearExtrudeParams& p) {
-  PolyMesh mesh;
-  const int slices = std::min(linearExtrudeSlices(poly, p), kMaxFragments);
-  const double z0 = p.center ? -p.height / 2 : 0;
-
-  // Outer outlines counter-clockwise, holes clockwise: material on the left of every edge.
-  std::vector<std::vector<Vec2>> outlines;
+Polygon2 orientedOutlines(const Polygon2& poly) {
+  Polygon2 oriented;
   for (const auto& o : poly.outlines) {
     if (o.points.size() < 3) continue;
     std::vector<Vec2> pts = o.points;
@@ -149,11 +144,17 @@ PolyMesh linearExtrude(const Polygon2& poly, const LinearExtrudeParams& p) {
       a += u[0] * w[1] - w[0] * u[1];
     }
     if ((a > 0) != o.positive) std::reverse(pts.begin(), pts.end());
-    outlines.push_back(std::move(pts));
+    oriented.outlines.push_back({std::move(pts), o.positive});
   }
-  std::vector<bool> positive;
-  for (const auto& o : poly.outlines)
-    if (o.points.size() >= 3) positive.push_back(o.positive);
+  return oriented;
+}
+
+PolyMesh linearExtrude(const Polygon2& poly, const LinearExtrudeParams& p) {
+  PolyMesh mesh;
+  const int slices = std::min(linearExtrudeSlices(poly, p), kMaxFragments);
+  const double z0 = p.center ? -p.height / 2 : 0;
+
+  const Polygon2 oriented = orientedOutlines(poly);
 
   auto scaleAt = [&](int k) -> Vec2 {
     const double t = double(k) / slices;
@@ -168,8 +169,8 @@ PolyMesh linearExtrude(const Polygon2& poly, const LinearExtrudeParams& p) {
     const Vec2 s1 = scaleAt(k), s2 = scaleAt(k + 1);
     const double h1 = zAt(k), h2 = zAt(k + 1);
     const bool splitFirst = sinDeg(r1 - r2) >= 0;
-    for (size_t oi = 0; oi < outlines.size(); ++oi) {
-      const auto& o = outlines[oi];
+    for (const Outline2& outline : oriented.outlines) {
+      const auto& o = outline.points;
       for (size_t i = 0; i < o.size(); ++i) {
         const Vec2 &prev = o[i], &curr = o[(i + 1) % o.size()];
         const Vec3 bp = placed(prev, r1, s1, h1), bc = placed(curr, r1, s1, h1);
@@ -178,7 +179,7 @@ PolyMesh linearExtrude(const Polygon2& poly, const LinearExtrudeParams& p) {
         // diagonal of each quad; on a tie, the twist direction decides.
         const double d1 = dist2(bp, tc), d2 = dist2(bc, tp);
         const bool tie = std::fabs(d1 - d2) <= 1e-12 * (d1 + d2);
-        bool useBcTp = tie ? splitFirst != !positive[oi] : d2 < d1;
+        bool useBcTp = tie ? splitFirst != !outline.positive : d2 < d1;
         // Into a top flattened by a zero scale component openscad takes the other diagonal
         // (measured: twist +-90 and -70 with scale [1,0] / [0,2]).
         if (k + 1 == slices && (s2[0] == 0 || s2[1] == 0) && !tie) useBcTp = !useBcTp;
@@ -194,9 +195,6 @@ PolyMesh linearExtrude(const Polygon2& poly, const LinearExtrudeParams& p) {
   }
 
   // Caps.
-  Polygon2 oriented;
-  for (size_t i = 0; i < outlines.size(); ++i)
-    oriented.outlines.push_back({outlines[i], positive[i]});
   std::vector<Vec2> verts;
   std::vector<std::array<int, 3>> tris;
   triangulate(oriented, &verts, &tris);

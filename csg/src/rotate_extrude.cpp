@@ -57,18 +57,9 @@ bool rotateExtrude(const Polygon2& poly, const RotateExtrudeParams& p, PolyMesh*
   const int rings = full ? fragments : fragments + 1;
 
   // Outer outlines counter-clockwise, holes clockwise (in the profile's own x/y).
+  Polygon2 profile = orientedOutlines(poly);
   std::vector<std::vector<Vec2>> outlines;
-  for (const auto& o : poly.outlines) {
-    if (o.points.size() < 3) continue;
-    std::vector<Vec2> pts = o.points;
-    double a = 0;
-    for (size_t i = 0; i < pts.size(); ++i) {
-      const Vec2 &u = pts[i], &w = pts[(i + 1) % pts.size()];
-      a += u[0] * w[1] - w[0] * u[1];
-    }
-    if ((a > 0) != o.positive) std::reverse(pts.begin(), pts.end());
-    outlines.push_back(std::move(pts));
-  }
+  for (Outline2& o : profile.outlines) outlines.push_back(std::move(o.points));
 
   for (const auto& o : outlines) {
     std::vector<std::vector<Vec3>> ring(rings, std::vector<Vec3>(o.size()));

@@ -68,6 +68,10 @@ struct LinearExtrudeParams {
 /// openscad 2021.01's slice count when `slices` is not given: helix length for a twist,
 /// conical spiral for twist with uniform scale, diagonal for non-uniform scale.
 int linearExtrudeSlices(const Polygon2& poly, const LinearExtrudeParams& p);
+/// The outlines of `poly` that have at least 3 points, in order, each turned so that outer
+/// outlines (`positive`) run counter-clockwise and holes clockwise: material on the left of every
+/// edge (linear_extrude.cpp; both extrusions start from it).
+Polygon2 orientedOutlines(const Polygon2& poly);
 /// The extruded solid as polygons (caps triangulated, sides triangles).
 PolyMesh linearExtrude(const Polygon2& poly, const LinearExtrudeParams& p);
 /// Reverses every face when the signed volume is negative (mirrored profiles).
