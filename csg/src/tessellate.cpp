@@ -48,37 +48,14 @@ int fragmentsFromR(double r, double fn, double fs, double fa) {
   return static_cast<int>(n);
 }
 
-double sinDeg(double x) {
-  if (!std::isfinite(x)) return std::sin(x);
-  x = std::fmod(x, 360.0);
-  if (x < 0) x += 360.0;
-  bool negate = false;
-  if (x >= 180.0) {
-    x -= 180.0;
-    negate = true;
-  }
-  if (x > 90.0) x = 180.0 - x;
-  double v;
-  if (x == 0.0) {
-    v = 0.0;
-  } else if (x == 30.0) {
-    v = 0.5;
-  } else if (x == 45.0) {
-    v = std::sqrt(0.5);
-  } else if (x == 60.0) {
-    v = std::sqrt(3.0) / 2.0;
-  } else if (x == 90.0) {
-    v = 1.0;
-  } else if (x < 45.0) {
-    v = std::sin(x * kPi / 180.0);
-  } else {
-    v = std::cos((90.0 - x) * kPi / 180.0);
-  }
-  return negate ? -v : v;
-}
+namespace {
 
-double cosDeg(double x) {
-  if (!std::isfinite(x)) return std::cos(x);
+// sin at 0, 30, 45, 60 and 90 degrees.
+const double kExactSin[] = {0.0, 0.5, std::sqrt(0.5), std::sqrt(3.0) / 2.0, 1.0};
+
+// sin (cosine false) or cos (cosine true) of a finite x in degrees: folded into [0, 90] by the
+// symmetries of the function, exact at 0, 30, 45, 60 and 90 there.
+double degreeTrig(double x, bool cosine) {
   x = std::fmod(x, 360.0);
   if (x < 0) x += 360.0;
   bool negate = false;
@@ -88,26 +65,31 @@ double cosDeg(double x) {
   }
   if (x > 90.0) {
     x = 180.0 - x;
-    negate = !negate;
+    if (cosine) negate = !negate;
   }
+  const int exact = x == 0.0    ? 0
+                    : x == 30.0 ? 1
+                    : x == 45.0 ? 2
+                    : x == 60.0 ? 3
+                    : x == 90.0 ? 4
+                                : -1;
   double v;
-  if (x == 0.0) {
-    v = 1.0;
-  } else if (x == 30.0) {
-    v = std::sqrt(3.0) / 2.0;
-  } else if (x == 45.0) {
-    v = std::sqrt(0.5);
-  } else if (x == 60.0) {
-    v = 0.5;
-  } else if (x == 90.0) {
-    v = 0.0;
+  if (exact >= 0) {
+    v = kExactSin[cosine ? 4 - exact : exact];
   } else if (x < 45.0) {
-    v = std::cos(x * kPi / 180.0);
+    v = cosine ? std::cos(x * kPi / 180.0) : std::sin(x * kPi / 180.0);
   } else {
-    v = std::sin((90.0 - x) * kPi / 180.0);
+    const double y = (90.0 - x) * kPi / 180.0;
+    v = cosine ? std::sin(y) : std::cos(y);
   }
   return negate ? -v : v;
 }
+
+}  // namespace
+
+double sinDeg(double x) { return std::isfinite(x) ? degreeTrig(x, false) : std::sin(x); }
+
+double cosDeg(double x) { return std::isfinite(x) ? degreeTrig(x, true) : std::cos(x); }
 
 double paramNumber(const scad::Node& node, const std::string& key, double fallback) {
   const scad::Param* p = node.param(key);
