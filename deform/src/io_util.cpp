@@ -97,37 +97,41 @@ bool parseNumbers(const std::string& line, const std::string& path, int lineNo,
   return true;
 }
 
-bool Tokens::number(double& v, std::string& error, const char* what) {
-  if (done()) {
-    error = where() + ": unexpected end of file, expected " + what;
-    return false;
-  }
-  if (!parseDouble(toks_[pos_].text, v)) {
-    error = where() + ": expected " + what + " (a finite number), got '" + toks_[pos_].text + "'";
-    return false;
-  }
-  ++pos_;
+namespace {
+
+// "FILE:LINE: unexpected end of file, expected WHAT" when tk has no token left.
+bool endOfFile(const Tokens& tk, std::string& error, const char* what) {
+  if (!tk.done()) return false;
+  error = tk.where() + ": unexpected end of file, expected " + what;
   return true;
+}
+
+// The next token through the strict conversion `parse`, consumed; else false with
+// "FILE:LINE: expected WHAT (KIND), got 'TOKEN'" (or the end-of-file message).
+template <typename T>
+bool convertNext(Tokens& tk, T& v, std::string& error, const char* what, const char* kind,
+                 bool (*parse)(const std::string&, T&)) {
+  if (endOfFile(tk, error, what)) return false;
+  if (!parse(tk.peek(), v)) {
+    error = tk.where() + ": expected " + what + " (" + kind + "), got '" + tk.peek() + "'";
+    return false;
+  }
+  tk.skip();
+  return true;
+}
+
+}  // namespace
+
+bool Tokens::number(double& v, std::string& error, const char* what) {
+  return convertNext(*this, v, error, what, "a finite number", parseDouble);
 }
 
 bool Tokens::integer(long long& v, std::string& error, const char* what) {
-  if (done()) {
-    error = where() + ": unexpected end of file, expected " + what;
-    return false;
-  }
-  if (!parseInt(toks_[pos_].text, v)) {
-    error = where() + ": expected " + what + " (an integer), got '" + toks_[pos_].text + "'";
-    return false;
-  }
-  ++pos_;
-  return true;
+  return convertNext(*this, v, error, what, "an integer", parseInt);
 }
 
 bool Tokens::word(std::string& w, std::string& error, const char* what) {
-  if (done()) {
-    error = where() + ": unexpected end of file, expected " + what;
-    return false;
-  }
+  if (endOfFile(*this, error, what)) return false;
   w = toks_[pos_++].text;
   return true;
 }
