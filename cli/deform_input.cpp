@@ -113,6 +113,8 @@ int parseInputOption(int argc, char** argv, int& i, const char* usageText, defor
     if (!value(in.tetsPath)) return usage(usageText, "--tets needs a file name");
   } else if (a == "--switches") {
     if (!value(in.tetgen.switches)) return usage(usageText, "--switches needs a value");
+  } else if (a == "--refine") {
+    in.tetgen.refineCoarse = true;
   } else if (a == "--max-faces") {
     if (!value(v) || !parseInteger(v, n) || n < 0 || n > 100000000)
       return usage(usageText, "--max-faces needs a non-negative integer (0: never simplify)");

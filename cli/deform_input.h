@@ -29,7 +29,8 @@ int usage(const char* text, const std::string& problem);
 bool optionValue(int argc, char** argv, int& i, std::string& v);
 
 /// The mesh-input options of the mesh subcommands (tetra, weights, deform): --vertices V,
-/// --tets T, --switches S, --max-faces N, --voxel-split 5|6, --voxel D. When argv[i] is one of
+/// --tets T, --switches S, --refine, --max-faces N, --voxel-split 5|6, --voxel D. When argv[i]
+/// is one of
 /// them, stores its value (argv[i + 1]) in `in`, leaves i on that value and returns 0, or prints
 /// the problem with `usageText` and returns 2; returns -1 when argv[i] is none of them.
 int parseInputOption(int argc, char** argv, int& i, const char* usageText, deform::InputSpec& in);

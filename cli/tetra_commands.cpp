@@ -16,10 +16,13 @@ namespace {
 
 const char* kTetraUsage =
     "usage: scadform tetra IN -o OUT.{mesh,vtk,node,ele,stl,off,obj} [--switches S]\n"
-    "                      [--handles H.txt] [--voxel-split 5|6] [--voxel D] [--max-faces N]\n"
+    "                      [--refine] [--handles H.txt] [--voxel-split 5|6] [--voxel D]\n"
+    "                      [--max-faces N]\n"
     "       scadform tetra --vertices V.txt --tets T.txt -o OUT ...\n"
     "  IN: .scad/.stl/.off/.obj (TetGen, default switches pq1.414Y), .mesh, .node/.ele, .vtk,\n"
-    "      a homework voxel_info.txt\n";
+    "      a homework voxel_info.txt\n"
+    "  --refine: a surface of fewer than 2000 vertices is meshed with a volume bound and\n"
+    "      without Y (as the viewer does), so that it has vertices to bend with\n";
 const char* kVoxelizeUsage =
     "usage: scadform voxelize IN.{scad,stl,off,obj} --dx D -o OUT_voxel_info.txt\n";
 

@@ -21,7 +21,8 @@ const char* kWeightsUsage =
     "                        [--method nearest|linear|bbw] [--no-bounds] [--no-normalize]\n"
     "                        [--handle-tolerance T] [--tolerance K] [--threads N]\n"
     "                        [--qp-damping F] [--qp-cap N] [--qp-interior-point]\n"
-    "                        [--switches S] [--max-faces N] [--voxel-split 5|6] [--voxel D]\n"
+    "                        [--switches S] [--refine] [--max-faces N] [--voxel-split 5|6]\n"
+    "                        [--voxel D]\n"
     "       scadform weights --vertices V.txt --tets T.txt --handles H.txt -o W.txt ...\n"
     "  IN: .scad (rendered), .stl/.off/.obj (TetGen, handles inserted), .mesh, .node/.ele,\n"
     "      .vtk, voxel_info.txt\n"
@@ -32,8 +33,8 @@ const char* kDeformUsage =
     "usage: scadform deform IN --handles H.txt --pose P.txt -o OUT.{stl,off,obj,mesh,vtk}\n"
     "                       [--method nearest|linear|bbw] [--weights W] [--no-bounds]\n"
     "                       [--no-normalize] [--handle-tolerance T] [--tolerance K]\n"
-    "                       [--threads N] [--switches S] [--max-faces N] [--voxel-split 5|6]\n"
-    "                       [--voxel D]\n"
+    "                       [--threads N] [--switches S] [--refine] [--max-faces N]\n"
+    "                       [--voxel-split 5|6] [--voxel D]\n"
     "  --weights W: weights saved by `scadform weights` (lbs, dmat or plain) instead of\n"
     "      computing them\n";
 

@@ -1,6 +1,7 @@
 // The one input loader shared by the deform subcommands: IN by extension (surface -> TetGen or
 // voxelization, tet mesh files, voxel files, the --vertices/--tets pair), handles inserted or
 // snapped, timing and notes for stderr.
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -94,11 +95,33 @@ bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error)
       snapInto(in, out);
       ok = true;
     } else {
-      std::vector<std::string> notes;
-      ok = tetrahedralizeSurface(S, in.handles, in.tetgen, out.mesh, out.handles,
-                                 out.surfaceVertexCount, notes, error);
-      if (!ok) error = name + ": " + error;
-      out.notes.insert(out.notes.end(), notes.begin(), notes.end());
+      const bool coarse = S.V.rows() > 0 && S.V.rows() < kRefineBelowVertices;
+      std::vector<TetgenOptions> attempts(1, in.tetgen);
+      if (coarse && in.tetgen.refineCoarse) {
+        attempts.insert(attempts.begin(), in.tetgen);
+        attempts.front().switches = refinedSwitches(S.V);
+      } else if (coarse && in.tetgen.switches.find('Y') != std::string::npos) {
+        out.notes.push_back(name + ": the surface has only " + std::to_string(S.V.rows()) +
+                            " vertices, and TetGen's Y keeps them as they are, so a "
+                            "deformation can move only those: --refine meshes it finer");
+      }
+      for (std::size_t k = 0; k < attempts.size() && !ok; ++k) {
+        std::vector<std::string> notes;
+        std::string why;
+        ok = tetrahedralizeSurface(S, in.handles, attempts[k], out.mesh, out.handles,
+                                   out.surfaceVertexCount, notes, why);
+        if (ok) {
+          out.notes.insert(out.notes.end(), notes.begin(), notes.end());
+          if (attempts.size() > 1 && k == 0)
+            out.notes.push_back(name + ": refined with TetGen switches '" + attempts[k].switches +
+                                "'");
+        } else if (k + 1 < attempts.size()) {
+          out.notes.push_back(name + ": meshing with '" + attempts[k].switches + "' failed (" +
+                              why + "); using '" + attempts[k + 1].switches + "'");
+        } else {
+          error = name + ": " + why;
+        }
+      }
       out.handlesInserted = ok;
     }
   } else if (ext == ".mesh" || ext == ".node" || ext == ".ele" || ext == ".vtk") {
@@ -121,6 +144,15 @@ bool loadTetMeshInput(const InputSpec& in, LoadedInput& out, std::string& error)
   if (!ok) return false;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
+}
+
+std::string refinedSwitches(const Eigen::MatrixXd& V) {
+  if (V.rows() == 0) return "pq1.414";
+  const Eigen::Vector3d extent = (V.colwise().maxCoeff() - V.colwise().minCoeff()).transpose();
+  const double volume = std::max(extent.prod(), 1e-12);
+  std::ostringstream s;
+  s << "pq1.414a" << volume / kRefineTargetTets;
+  return s.str();
 }
 
 }  // namespace deform

@@ -124,8 +124,25 @@ if [ -s "$TMP/bar_w.txt" ]; then
   fi
 fi
 printf '0 0 0\n0 0 0\n0 0 2\n' >"$TMP/bar_pose.txt"
-expect 0 "deform bar.scad" "$TMP/bar.stl" "" -- \
+expect 0 "deform bar.scad (coarse surface: the --refine hint)" "$TMP/bar.stl" "refine" -- \
   "$SCADFORM" deform "$TMP/bar.scad" --handles "$TMP/bar_handles.txt" --pose "$TMP/bar_pose.txt" -o "$TMP/bar.stl"
+# --refine: the 12-vertex bar gets a refined boundary, so lifting the third handle bends the arm
+# (many surface vertices move part of the way) instead of shearing a handful of corners
+printf '0 0 0\n0 0 0\n0 0 0\n' >"$TMP/bar_rest.txt"
+expect 0 "deform bar.scad --refine" "$TMP/bar_refined.stl" "refined with TetGen switches" -- \
+  "$SCADFORM" deform "$TMP/bar.scad" --handles "$TMP/bar_handles.txt" --pose "$TMP/bar_pose.txt" --refine -o "$TMP/bar_refined.stl"
+expect 0 "deform bar.scad --refine, rest pose" "$TMP/bar_rest.stl" "" -- \
+  "$SCADFORM" deform "$TMP/bar.scad" --handles "$TMP/bar_handles.txt" --pose "$TMP/bar_rest.txt" --refine -o "$TMP/bar_rest.stl"
+stlz() { awk '$1 == "vertex" { print $4 }' "$1"; }
+if [ -s "$TMP/bar_refined.stl" ] && [ -s "$TMP/bar_rest.stl" ]; then
+  r=$(paste -d' ' <(stlz "$TMP/bar_refined.stl") <(stlz "$TMP/bar_rest.stl") | awk 'NR == 1 { lo = 1e9; hi = -1e9 } { d = $1 - $2; if (d < lo) lo = d; if (d > hi) hi = d; if (d > 0.3 && d < 1.7) mid++ } END { printf "%d %g %g %d\n", NR / 3, lo, hi, mid }')
+  set -- $r
+  if [ "$1" -gt 300 ] && [ "$4" -gt 150 ] && awk -v lo="$2" -v hi="$3" 'BEGIN { exit !(lo > -0.1 && lo < 0.05 && hi > 1.95 && hi < 2.05) }'; then
+    ok "bar.scad --refine bends: $1 triangles, dz in [$2, $3], $4 corners moved part of the way"
+  else
+    bad "bar.scad --refine: $r"
+  fi
+fi
 
 # 4. bad input
 printf '5 3 0 0 0 1 1 1\n' >"$TMP/short.txt"

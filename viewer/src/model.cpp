@@ -59,15 +59,6 @@ bool loadScad(const std::string& path, const std::vector<std::string>& defines,
   return true;
 }
 
-/// TetGen switches with a volume bound giving about kTargetTets tets over the bounding box.
-std::string refinedSwitches(const Eigen::MatrixXd& V) {
-  const Eigen::Vector3d extent = V.colwise().maxCoeff() - V.colwise().minCoeff();
-  const double volume = std::max(extent.prod(), 1e-12);
-  std::ostringstream s;
-  s << "pq1.414a" << volume / kTargetTets;
-  return s.str();
-}
-
 deform::HandleGeometry geometryOf(const deform::Handles& h) {
   deform::HandleGeometry g;
   g.P = h.C;
@@ -95,25 +86,12 @@ bool loadModel(const std::string& path, const std::vector<std::string>& defines,
   } else if (endsWith(path, ".stl") || endsWith(path, ".off") || endsWith(path, ".obj")) {
     if (!deform::readSurface(path, surface, error)) return false;
   }
-  // A coarse surface (a bar, a plate) gets a refined mesh first, or TetGen's defaults would give
-  // it a handful of vertices; a dense surface already makes enough tets (refining tyra gave
-  // 40,000 vertices and minutes of BBW). TetGen 1.5 can fail on some inputs without its Y
-  // switch (and the simplification of a large surface can fail), so fall back to the defaults.
-  std::vector<deform::TetgenOptions> attempts(1);
-  if (surface.V.rows() > 0 && surface.V.rows() < kRefineBelowVertices) {
-    attempts.insert(attempts.begin(), deform::TetgenOptions());
-    attempts.front().switches = refinedSwitches(surface.V);
-  }
+  // A coarse surface (a bar, a plate) is refined, or TetGen's defaults would give it a handful
+  // of vertices (deform::TetgenOptions::refineCoarse, which falls back to the defaults when
+  // TetGen fails without its Y switch).
+  in.tetgen.refineCoarse = true;
   deform::LoadedInput loaded;
-  for (size_t k = 0; k < attempts.size(); ++k) {
-    in.tetgen = attempts[k];
-    error.clear();
-    if (deform::loadTetMeshInput(in, loaded, error)) break;
-    if (k + 1 == attempts.size()) return false;
-    console.push_back({ConsoleLine::Kind::Warning, "meshing with '" + in.tetgen.switches +
-                                                       "' failed (" + error +
-                                                       "); trying TetGen's defaults"});
-  }
+  if (!deform::loadTetMeshInput(in, loaded, error)) return false;
   for (const std::string& n : loaded.notes) console.push_back({ConsoleLine::Kind::Info, n});
   result.tets = std::move(loaded.mesh);
   result.F = deform::boundaryFaces(result.tets.T);

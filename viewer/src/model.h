@@ -29,12 +29,9 @@ struct Model {
 /// Loads any viewer input: `.scad` is evaluated and rendered through the interpreter and csg/
 /// (with `defines` as -D name=value), then tetrahedralized by TetGen; every other kind goes
 /// through deform::loadTetMeshInput (STL/OFF/OBJ -> TetGen, .mesh, .node/.ele, .vtk, voxel file).
-/// Surfaces are meshed with a volume bound (the bounding box's volume / kTargetTets) so the
-/// weights are smooth, without TetGen's Y (which, in TetGen 1.5, also stops interior refinement
-/// of a surface as coarse as a cube's), and with the `handles` positions inserted as vertices.
-constexpr double kTargetTets = 3000;
-/// Only surfaces with fewer vertices than this are refined with that bound.
-constexpr int kRefineBelowVertices = 2000;
+/// Coarse surfaces (fewer than deform::kRefineBelowVertices vertices) are meshed with
+/// deform::refinedSwitches() so the weights are smooth (deform::TetgenOptions::refineCoarse),
+/// with the `handles` positions inserted as vertices.
 bool loadModel(const std::string& path, const std::vector<std::string>& defines,
                const deform::Handles& handles, Model& model, std::vector<ConsoleLine>& console,
                std::string& error);

@@ -128,7 +128,23 @@ struct TetgenOptions {
   std::string switches = "pq1.414Y";  ///< TetGen switches; Q and z are always added
   int maxFaces = 10000;               ///< simplify larger surfaces first (<= 0: never)
   double boneSpacing = 0;  ///< spacing of bone sample points; 0: the surface's mean edge length
+  /// --refine (loadTetMeshInput, and the viewer always): a surface with fewer than
+  /// kRefineBelowVertices vertices is meshed with refinedSwitches() instead of `switches`
+  /// (falling back to `switches` if TetGen fails), so that a coarse solid (a cube has 8
+  /// vertices) gets enough vertices on its boundary and inside to bend.
+  bool refineCoarse = false;
 };
+
+/// Surfaces with fewer vertices than this are refined by TetgenOptions::refineCoarse; denser
+/// ones already give enough tets (refining tyra gave 40,000 vertices and minutes of BBW).
+constexpr int kRefineBelowVertices = 2000;
+/// refinedSwitches() aims at about this many tets over the bounding box.
+constexpr double kRefineTargetTets = 3000;
+
+/// TetGen switches for a coarse surface with vertices V: quality bound and a volume bound of
+/// the bounding box's volume / kRefineTargetTets, without Y (in TetGen 1.5, Y also stops the
+/// interior refinement of a surface as coarse as a cube's).
+std::string refinedSwitches(const Eigen::MatrixXd& V);
 
 /// Tetrahedralize a closed surface with TetGen after cleaning and checking it (cleanSurface,
 /// checkClosedManifold, checkNoSelfIntersection, simplifySurface when too large). Handle
