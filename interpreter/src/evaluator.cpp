@@ -51,7 +51,7 @@ uint64_t printedElementCount(uint64_t n) {
 
 // fmod, exact and faster for integers below 2^52: their remainder in 64-bit integers is
 // fmod's result (sign of the dividend; a zero keeps the dividend's sign). The integer tests
-// are conversions, not std::trunc, which is a libm call without SSE4.1.
+// are conversions: without SSE4.1 (baseline x86-64) each std::trunc is a long inline sequence.
 double fastFmod(double x, double y) {
   const double limit = 4503599627370496.0;  // 2^52
   if (x > -limit && x < limit && y > -limit && y < limit) {
