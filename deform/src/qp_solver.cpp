@@ -777,7 +777,9 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
   // fallback: interior point, then polish with PDAS from its active sets
   const std::string pdasWhy = why;
   Eigen::VectorXd zl, zu;
-  const int ipmBudget = std::max(opt.maxIterations / 4, opt.maxIterations - res.pdasIterations);
+  // what PDAS left of the budget (at least half of it), but at most 200 steps: each is a
+  // factorization, and the interior point takes 20 to 40 on the BBW models
+  const int ipmBudget = std::max(1, std::min(200, opt.maxIterations - res.pdasIterations));
   if (!s.ipm(c, lo, hi, x, zl, zu, ipmBudget, res.ipmIterations, opt.tolerance, why))
     return finish(pdasWhy + "; " + why);
   if (kktResidual(s.A, c, lo, hi, x) <= opt.tolerance)
