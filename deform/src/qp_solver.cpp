@@ -314,17 +314,19 @@ signed char violatedBound(double x, double lo, double hi, double eps) {
 double additionThreshold(const Eigen::VectorXd& x, const std::vector<signed char>& state,
                          const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, double frac, int cap,
                          double floor, std::vector<double>& viol) {
-  auto violation = [&](Eigen::Index i) {
-    return std::max(belowLo(x(i), lo(i)), aboveHi(x(i), hi(i)));
-  };
+  viol.clear();  // the free variables' violations above `floor`
   double maxViol = 0.0;
-  for (Eigen::Index i = 0; i < x.size(); ++i)
-    if (state[i] == 0) maxViol = std::max(maxViol, violation(i));
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (state[i] != 0) continue;
+    const double v = std::max(belowLo(x(i), lo(i)), aboveHi(x(i), hi(i)));
+    if (v <= floor) continue;
+    viol.push_back(v);
+    maxViol = std::max(maxViol, v);
+  }
   double eps = std::max(floor, frac * maxViol);
-  if (cap <= 0) return eps;
-  viol.clear();
-  for (Eigen::Index i = 0; i < x.size(); ++i)
-    if (state[i] == 0 && violation(i) > eps) viol.push_back(violation(i));
+  if (cap <= 0 || viol.size() <= static_cast<std::size_t>(cap)) return eps;
+  viol.erase(std::remove_if(viol.begin(), viol.end(), [&](double v) { return v <= eps; }),
+             viol.end());
   if (viol.size() > static_cast<std::size_t>(cap)) {
     std::nth_element(viol.begin(), viol.begin() + (cap - 1), viol.end(), std::greater<double>());
     eps = std::nextafter(viol[cap - 1], 0.0);  // the cap-th largest still joins
@@ -395,8 +397,7 @@ struct BoxQPSolver::Impl {
   int updateLimit = 0;  // more active-set changes than this: refactorize
   int copyLimit = 0;    // at most this many active: start from the shared factor
   double tBuild = 0, tUpdate = 0;
-  double addFraction = 0.7;  // BoxQPOptions::addFraction of the current solve
-  double settle = 1e-2;      // changes below settle * tolerance are not made (see pdas)
+  double settle = 1e-2;  // changes below settle * tolerance are not made (see pdas)
 
   explicit Impl(BoxQPShared& shared)
       : A(shared.impl_->A), sh(*shared.impl_), perm(sh.perm), Ap(sh.Ap), factor(Ap) {
@@ -441,7 +442,7 @@ struct BoxQPSolver::Impl {
   // the sets repeat (converged), 0 when they cycle or the step budget is spent, -1 on failure.
   int pdas(const Eigen::VectorXd& c, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
            std::vector<signed char>& state, Eigen::VectorXd& x, int maxSteps, int& steps,
-           double tol, int firstCap, std::string& why) {
+           double tol, double frac, int firstCap, std::string& why) {
     const Eigen::Index n = x.size();
     const Eigen::VectorXd cp = perm * c, lop = perm * lo, hip = perm * hi;
     std::vector<signed char> sp(n);
@@ -508,19 +509,14 @@ struct BoxQPSolver::Impl {
       g.noalias() = Ap * xp;
       g += cp;
       rowScales(rowAbsP, cp, xp, sc);
-      // thresholds at the rounding level of g and x (not at the tolerance: a multiplier that is
-      // small but of the wrong sign still means a wrong active set, and on an ill-conditioned
-      // Q that can move x far more than the residual shows)
-      (void)tol;
       // Thresholds: a hundredth of the tolerance, per row (g relative to sc(i), x relative to
       // its bound). Below it a change would not move the KKT residual, only chase rounding:
       // far from the handle the weight is 0 with a zero multiplier (degenerate), and there a
       // free variable's computed value is +-rounding, which would otherwise be added and
       // released a few at a time for dozens of steps.
       const double epsg = settle * tol;  // times sc(i)
-      // damped additions: only variables violating by at least addFraction of the largest
-      // violation join an active set (all of them once the violations are tiny)
-      const double epsx = additionThreshold(xp, sp, lop, hip, addFraction, cap, settle * tol, viol);
+      // damped and capped additions (see additionThreshold)
+      const double epsx = additionThreshold(xp, sp, lop, hip, frac, cap, settle * tol, viol);
       toActive.clear();
       toFree.clear();
       bool switched = false;
@@ -585,8 +581,9 @@ struct BoxQPSolver::Impl {
     return rc;
   }
 
-  // Mehrotra predictor-corrector interior point. Returns false on numerical failure.
-  bool ipm(const Eigen::VectorXd& c, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+  // Mehrotra predictor-corrector interior point. When the barrier is exhausted in floating point
+  // (or the budget spent) it leaves the best iterate in x for the caller's polish.
+  void ipm(const Eigen::VectorXd& c, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
            Eigen::VectorXd& x, Eigen::VectorXd& zl, Eigen::VectorXd& zu, int maxSteps, int& steps,
            double tol, std::string& why) {
     const Eigen::Index n = x.size();
@@ -642,11 +639,11 @@ struct BoxQPSolver::Impl {
         bzl = zl;
         bzu = zu;
       }
-      if (kkt <= settle * tol) return true;
-      if (cmax < 1e-6 * settle * tol && stat < 1e-6 * settle * tol) return true;
+      if (kkt <= settle * tol) return;
+      if (cmax < 1e-6 * settle * tol && stat < 1e-6 * settle * tol) return;
       if (steps >= maxSteps) {
         why = "interior point ran out of steps";
-        return true;  // the caller polishes and checks the residual anyway
+        return;  // the caller polishes and checks the residual anyway
       }
       ++steps;
       for (Eigen::Index i = 0; i < n; ++i)
@@ -657,7 +654,7 @@ struct BoxQPSolver::Impl {
         x = bx;
         zl = bzl;
         zu = bzu;
-        return true;
+        return;
       }
       auto direction = [&](const Eigen::VectorXd& cl, const Eigen::VectorXd& cu) {
         // complementarity targets: sl*zl -> cl, su*zu -> cu
@@ -710,7 +707,7 @@ struct BoxQPSolver::Impl {
         x = bx;
         zl = bzl;
         zu = bzu;
-        return true;
+        return;
       }
     }
   }
@@ -750,7 +747,6 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
   // warm start already optimal?
   if (kktResidual(s.A, c, lo, hi, x) <= 1e-3 * opt.tolerance) return finish("warm start optimal");
 
-  s.addFraction = opt.addFraction;
   // the first active set: what the first step from an empty one would add (the warm start's
   // worst violators, as the damping and the cap allow), saving that step's solve
   std::vector<signed char> state(n, 0);
@@ -766,8 +762,8 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
   if (opt.interiorPointFirst)
     why = "interior point requested";
   else
-    rc =
-        s.pdas(c, lo, hi, state, x, pdasBudget, res.pdasIterations, opt.tolerance, opt.addCap, why);
+    rc = s.pdas(c, lo, hi, state, x, pdasBudget, res.pdasIterations, opt.tolerance, opt.addFraction,
+                opt.addCap, why);
   if (rc == 1) {
     const double r = kktResidual(s.A, c, lo, hi, x);
     if (r <= opt.tolerance) return finish("primal-dual active set converged");
@@ -780,8 +776,7 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
   // what PDAS left of the budget (at least half of it), but at most 200 steps: each is a
   // factorization, and the interior point takes 20 to 40 on the BBW models
   const int ipmBudget = std::max(1, std::min(200, opt.maxIterations - res.pdasIterations));
-  if (!s.ipm(c, lo, hi, x, zl, zu, ipmBudget, res.ipmIterations, opt.tolerance, why))
-    return finish(pdasWhy + "; " + why);
+  s.ipm(c, lo, hi, x, zl, zu, ipmBudget, res.ipmIterations, opt.tolerance, why);
   if (kktResidual(s.A, c, lo, hi, x) <= opt.tolerance)
     return finish(pdasWhy + "; interior point converged");
   const Eigen::VectorXd xip = x;
@@ -793,9 +788,7 @@ BoxQPResult BoxQPSolver::solve(const Eigen::VectorXd& c, const Eigen::VectorXd& 
     if (std::isfinite(hi(i)) && (hi(i) - x(i)) * sc(i) < zu(i)) state[i] = 1;
   }
   int polish = 0;
-  s.addFraction = 0.0;  // near the solution: plain PDAS
-  rc = s.pdas(c, lo, hi, state, x, 50, polish, opt.tolerance, 0, why);
-  s.addFraction = opt.addFraction;
+  rc = s.pdas(c, lo, hi, state, x, 50, polish, opt.tolerance, 0.0, 0, why);  // plain PDAS
   res.pdasIterations += polish;
   if (rc == 1 && kktResidual(s.A, c, lo, hi, x) <= opt.tolerance)
     return finish(pdasWhy + "; interior point + active-set polish converged");
