@@ -280,6 +280,13 @@ double surfaceDistance(const TriSurface& S, const Eigen::Vector3d& p) {
   return d;
 }
 
+// The shortest edge of triangle t.
+double shortestEdge(const std::vector<Eigen::Vector3d>& V, const std::array<int, 3>& t) {
+  double h = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 3; ++c) h = std::min(h, (V[t[c]] - V[t[(c + 1) % 3]]).norm());
+  return h;
+}
+
 // True when the triangles around vertex v are within about 25 degrees of one plane (moving v a
 // little then changes the shape only a little; a corner or crease vertex must stay).
 bool flatAround(const std::vector<Eigen::Vector3d>& V, const std::vector<std::array<int, 3>>& F,
@@ -314,8 +321,7 @@ int splitSurfaceAt(std::vector<Eigen::Vector3d>& V, std::vector<std::array<int, 
   int f = nearestFace(V, F, p, bary, d);
   const std::array<int, 3> t = F[f];
   const Eigen::Vector3d q = bary(0) * V[t[0]] + bary(1) * V[t[1]] + bary(2) * V[t[2]];
-  double h = std::numeric_limits<double>::infinity();
-  for (int c = 0; c < 3; ++c) h = std::min(h, (V[t[c]] - V[t[(c + 1) % 3]]).norm());
+  const double h = shortestEdge(V, t);
   pinned.resize(V.size(), 0);
   int corner = -1;
   for (int c = 0; c < 3; ++c)
@@ -452,9 +458,7 @@ bool tetrahedralizeSurface(const TriSurface& input, const HandleGeometry& H,
       Eigen::Vector3d bary;
       double d = 0;
       const int nf = nearestFace(surfV, surfF, cand[i], bary, d);
-      double h = std::numeric_limits<double>::infinity();  // the nearest triangle's shortest edge
-      for (int c = 0; c < 3; ++c)
-        h = std::min(h, (surfV[surfF[nf][c]] - surfV[surfF[nf][(c + 1) % 3]]).norm());
+      const double h = shortestEdge(surfV, surfF[nf]);
       // interior point; one much closer to the surface than the triangle there is wide joins
       // the surface instead (an interior vertex that close would make flat, sliver tets)
       if (side[i] > 0 && d > std::max(onSurface, 0.1 * h)) continue;
