@@ -114,15 +114,17 @@ size_t facetsOf(Evaluator& ev, const Geometry& g) {
   return 0;
 }
 
-/// The exact solid of a 3D geometry; null (and an ERROR) when a mesh cannot become one.
+/// The exact solid of a 3D geometry; null when there is none (an ERROR when a mesh cannot
+/// become one), and then the render fails (ev.failed).
 SolidPtr solidOf(Evaluator& ev, const Geometry& g) {
   if (g.kind == Geometry::Kind::Solid3D) return g.solid;
-  if (g.kind != Geometry::Kind::Mesh3D) return nullptr;
-  std::string why;
-  SolidPtr s = ev.backend->fromMesh(*g.mesh, &why);
-  if (!s) {
-    ev.warn("ERROR: CGAL error in CGALUtils::createNefPolyhedronFromGeometry(): " + why);
+  SolidPtr s;
+  if (g.kind == Geometry::Kind::Mesh3D) {
+    std::string why;
+    s = ev.backend->fromMesh(*g.mesh, &why);
+    if (!s) ev.warn("ERROR: CGAL error in CGALUtils::createNefPolyhedronFromGeometry(): " + why);
   }
+  if (!s) ev.failed = true;
   return s;
 }
 
@@ -336,10 +338,7 @@ Geometry unionCluster(Evaluator& ev, const std::vector<Geometry>& geos,
   std::vector<Item> heap;
   for (const auto& g : groups) {
     SolidPtr s = solidOf(ev, g);
-    if (!s) {
-      ev.failed = true;
-      return Geometry::empty();
-    }
+    if (!s) return Geometry::empty();
     heap.emplace_back(facetsOf(ev, g), s);
   }
   std::make_heap(heap.begin(), heap.end(), cmp);
@@ -456,10 +455,7 @@ Geometry joinParts(Evaluator& ev, const std::vector<Part>& input, bool final, Me
   std::vector<SolidPtr> level;
   for (const auto& g : merged) {
     SolidPtr s = solidOf(ev, g);
-    if (!s) {
-      ev.failed = true;
-      return Geometry::empty();
-    }
+    if (!s) return Geometry::empty();
     level.push_back(s);
   }
   while (level.size() > 1) {
@@ -493,10 +489,7 @@ Geometry difference3D(Evaluator& ev, const std::vector<Geometry>& parts) {
   }
   if (cutters.empty()) return first;
   SolidPtr acc = solidOf(ev, first);
-  if (!acc) {
-    ev.failed = true;
-    return Geometry::empty();
-  }
+  if (!acc) return Geometry::empty();
   // A - B1 - B2 = A - (B1 u B2): cutters whose boxes are pairwise disjoint are subtracted in
   // one step (their soups concatenated), so the minuend is rebuilt once per group.
   std::vector<BBox3> boxes;
@@ -507,10 +500,7 @@ Geometry difference3D(Evaluator& ev, const std::vector<Geometry>& parts) {
   }
   for (const auto& c : disjointGroups(ev, cutters, boxes, items)) {
     SolidPtr s = solidOf(ev, c);
-    if (!s) {
-      ev.failed = true;
-      return Geometry::empty();
-    }
+    if (!s) return Geometry::empty();
     acc = ev.backend->apply(BoolOp::Difference, acc, s);
   }
   return fromSolid(ev, acc);
@@ -536,14 +526,7 @@ Geometry intersection3D(Evaluator& ev, const std::vector<Geometry>& parts) {
   SolidPtr acc = solidOf(ev, ops[0]);
   for (size_t i = 1; acc && i < ops.size(); ++i) {
     SolidPtr s = solidOf(ev, ops[i]);
-    if (!s)
-      acc = nullptr;
-    else
-      acc = ev.backend->apply(BoolOp::Intersection, acc, s);
-  }
-  if (!acc) {
-    ev.failed = true;
-    return Geometry::empty();
+    acc = s ? ev.backend->apply(BoolOp::Intersection, acc, s) : nullptr;
   }
   return fromSolid(ev, acc);
 }
