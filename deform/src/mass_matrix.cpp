@@ -59,30 +59,13 @@ Eigen::SparseMatrix<double> bilaplacian(const Eigen::SparseMatrix<double>& L,
   const double* val = Lc.valuePtr();
   // Column j of Q: sum over k in column j of (L_ik * L_kj) * inv_k, accumulated densely. The
   // terms of Q_ij and Q_ji are the same products, added in the same (increasing k) order, so Q
-  // comes out exactly symmetric. A symbolic pass sizes the columns first.
-  std::vector<int> mark(n, -1), colStart(n + 1, 0);
+  // comes out exactly symmetric.
+  std::vector<int> mark(n, -1), outerQ(n + 1, 0), innerQ;
+  std::vector<double> acc(n, 0.0), valQ;
+  innerQ.reserve(4 * static_cast<std::size_t>(Lc.nonZeros()));
+  valQ.reserve(innerQ.capacity());
   for (Eigen::Index j = 0; j < n; ++j) {
-    int count = 0;
-    for (int p = outer[j]; p < outer[j + 1]; ++p) {
-      const int k = inner[p];
-      for (int q = outer[k]; q < outer[k + 1]; ++q)
-        if (mark[inner[q]] != j) {
-          mark[inner[q]] = static_cast<int>(j);
-          ++count;
-        }
-    }
-    colStart[j + 1] = colStart[j] + count;
-  }
-  SpMat Q(n, n);
-  Q.resizeNonZeros(colStart[n]);
-  std::copy(colStart.begin(), colStart.end(), Q.outerIndexPtr());
-  std::vector<double> acc(n, 0.0);
-  std::fill(mark.begin(), mark.end(), -1);
-  int* qi = Q.innerIndexPtr();
-  double* qv = Q.valuePtr();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    int* rows = qi + colStart[j];
-    int count = 0;
+    const std::size_t start = innerQ.size();
     for (int p = outer[j]; p < outer[j + 1]; ++p) {
       const int k = inner[p];
       const double lkj = val[p], dk = inv(k);
@@ -90,15 +73,18 @@ Eigen::SparseMatrix<double> bilaplacian(const Eigen::SparseMatrix<double>& L,
         const int i = inner[q];
         if (mark[i] != j) {
           mark[i] = static_cast<int>(j);
-          rows[count++] = i;
+          innerQ.push_back(i);
           acc[i] = 0.0;
         }
         acc[i] += (val[q] * lkj) * dk;
       }
     }
-    std::sort(rows, rows + count);
-    for (int a = 0; a < count; ++a) qv[colStart[j] + a] = acc[rows[a]];
+    std::sort(innerQ.begin() + start, innerQ.end());
+    for (std::size_t a = start; a < innerQ.size(); ++a) valQ.push_back(acc[innerQ[a]]);
+    outerQ[j + 1] = static_cast<int>(innerQ.size());
   }
+  const SpMat Q = Eigen::Map<const SpMat>(n, n, static_cast<Eigen::Index>(innerQ.size()),
+                                          outerQ.data(), innerQ.data(), valQ.data());
   return Q.pruned();
 }
 
