@@ -155,19 +155,29 @@ bool isTranslation(const Mat4& m) {
   return true;
 }
 
-PolyMesh transformMesh(const PolyMesh& in, const Mat4& m) {
+/// `g` transformed by `m`: a polygon soup in doubles, an exact solid exactly.
+Geometry transform3D(Evaluator& ev, const Geometry& g, const Mat4& m) {
+  if (g.kind == Geometry::Kind::Solid3D) {
+    if (determinant3(m) == 0) {
+      // A degenerate matrix flattens the solid; openscad exports no facets for it.
+      return Geometry::of(PolyMesh{});
+    }
+    // Exact, as openscad: rounding the boundary to doubles here and rebuilding the solid
+    // later was tried and breaks closedness (slivers) in nested rotated unions.
+    return fromSolid(ev, ev.backend->transform(g.solid, m));
+  }
   PolyMesh out;
-  out.convex = in.convex;
+  out.convex = g.mesh->convex;
   bool flip = determinant3(m) < 0;
-  out.faces.reserve(in.faces.size());
-  for (const auto& f : in.faces) {
+  out.faces.reserve(g.mesh->faces.size());
+  for (const auto& f : g.mesh->faces) {
     std::vector<Vec3> poly;
     poly.reserve(f.size());
     for (const auto& p : f) poly.push_back(csg::apply(m, p));
     if (flip) std::reverse(poly.begin(), poly.end());
     out.faces.push_back(std::move(poly));
   }
-  return out;
+  return Geometry::of(std::move(out));
 }
 
 /// World bounds of a part: the box corners through each transform in turn (a conservative
@@ -194,27 +204,11 @@ BBox3 partBox(Evaluator& ev, const Part& p) {
   return b;
 }
 
-/// The part with its transforms applied: meshes in doubles, exact solids exactly.
+/// The part with its transforms applied, innermost first (transform3D).
 Geometry materialize(Evaluator& ev, const Part& p) {
-  if (p.chain.empty() || p.g.isEmpty()) return p.g;
-  if (p.g.kind == Geometry::Kind::Mesh3D) {
-    PolyMesh m = *p.g.mesh;
-    for (auto it = p.chain.rbegin(); it != p.chain.rend(); ++it) m = transformMesh(m, *it);
-    return Geometry::of(std::move(m));
-  }
   Geometry g = p.g;
-  for (auto it = p.chain.rbegin(); it != p.chain.rend(); ++it) {
-    const Mat4& t = *it;
-    if (g.kind != Geometry::Kind::Solid3D) {
-      g = Geometry::of(transformMesh(*g.mesh, t));
-      continue;
-    }
-    if (determinant3(t) == 0) {
-      g = Geometry::of(PolyMesh{});
-      continue;
-    }
-    g = fromSolid(ev, ev.backend->transform(g.solid, t));
-    if (g.isEmpty()) return g;
+  for (auto it = p.chain.rbegin(); it != p.chain.rend() && !g.isEmpty(); ++it) {
+    g = transform3D(ev, g, *it);
   }
   return g;
 }
@@ -529,30 +523,6 @@ Geometry intersection3D(Evaluator& ev, const std::vector<Geometry>& parts) {
     acc = s ? ev.backend->apply(BoolOp::Intersection, acc, s) : nullptr;
   }
   return fromSolid(ev, acc);
-}
-
-Geometry transform3D(Evaluator& ev, const Geometry& g, const Mat4& m) {
-  if (g.kind == Geometry::Kind::Solid3D) {
-    if (determinant3(m) == 0) {
-      // A degenerate matrix flattens the solid; openscad exports no facets for it.
-      return Geometry::of(PolyMesh{});
-    }
-    // Exact, as openscad: rounding the boundary to doubles here and rebuilding the solid
-    // later was tried and breaks closedness (slivers) in nested rotated unions.
-    return fromSolid(ev, ev.backend->transform(g.solid, m));
-  }
-  PolyMesh out;
-  out.convex = g.mesh->convex;
-  bool flip = determinant3(m) < 0;
-  out.faces.reserve(g.mesh->faces.size());
-  for (const auto& f : g.mesh->faces) {
-    std::vector<Vec3> poly;
-    poly.reserve(f.size());
-    for (const auto& p : f) poly.push_back(csg::apply(m, p));
-    if (flip) std::reverse(poly.begin(), poly.end());
-    out.faces.push_back(std::move(poly));
-  }
-  return Geometry::of(std::move(out));
 }
 
 /// Chooses the dimension of an operation on `children` and drops children of the other one
