@@ -1108,14 +1108,6 @@ NodePtr color(Evaluator& ev, const ast::ModuleInstantiation& inst, const Argumen
   return withChildren(n, ev, inst, ctx);
 }
 
-// A builtin's `!` is noted before the builtin runs, as openscad does.
-template <BuiltinModule F>
-NodePtr checkRoot(Evaluator& ev, const ast::ModuleInstantiation& inst, const Arguments& args,
-                  const ContextPtr& ctx) {
-  noteRootModifier(ev, inst);
-  return F(ev, inst, args, ctx);
-}
-
 }  // namespace
 
 // openscad warns at every further `!` instantiation after the first one it met (the same
@@ -1129,39 +1121,39 @@ void noteRootModifier(Evaluator& ev, const ast::ModuleInstantiation& inst) {
 
 BuiltinModule findBuiltinModule(const std::string& name) {
   static const std::map<std::string, BuiltinModule> modules = {
-      {"cube", checkRoot<cube>},
-      {"sphere", checkRoot<sphere>},
-      {"cylinder", checkRoot<cylinder>},
-      {"polyhedron", checkRoot<polyhedron>},
-      {"square", checkRoot<square>},
-      {"circle", checkRoot<circle>},
-      {"polygon", checkRoot<polygon>},
-      {"text", checkRoot<text>},
-      {"import", checkRoot<import>},
-      {"import_stl", checkRoot<importStl>},
-      {"import_off", checkRoot<importOff>},
-      {"import_dxf", checkRoot<importDxf>},
-      {"surface", checkRoot<surface>},
-      {"translate", checkRoot<translate>},
-      {"rotate", checkRoot<rotate>},
-      {"scale", checkRoot<scale>},
-      {"mirror", checkRoot<mirror>},
-      {"multmatrix", checkRoot<multmatrix>},
-      {"resize", checkRoot<resize>},
-      {"color", checkRoot<color>},
-      {"offset", checkRoot<offset>},
-      {"union", checkRoot<plain<kUnion>>},
-      {"difference", checkRoot<plain<kDifference>>},
-      {"intersection", checkRoot<plain<kIntersection>>},
-      {"hull", checkRoot<checked<kHull>>},
-      {"group", checkRoot<plain<kGroup>>},
-      {"minkowski", checkRoot<withConvexity<kMinkowski, 0>>},
-      {"render", checkRoot<withConvexity<kRender, 1>>},
-      {"linear_extrude", checkRoot<linearExtrude>},
-      {"rotate_extrude", checkRoot<rotateExtrude>},
-      {"dxf_linear_extrude", checkRoot<dxfLinearExtrude>},
-      {"dxf_rotate_extrude", checkRoot<dxfRotateExtrude>},
-      {"projection", checkRoot<projection>},
+      {"cube", cube},
+      {"sphere", sphere},
+      {"cylinder", cylinder},
+      {"polyhedron", polyhedron},
+      {"square", square},
+      {"circle", circle},
+      {"polygon", polygon},
+      {"text", text},
+      {"import", import},
+      {"import_stl", importStl},
+      {"import_off", importOff},
+      {"import_dxf", importDxf},
+      {"surface", surface},
+      {"translate", translate},
+      {"rotate", rotate},
+      {"scale", scale},
+      {"mirror", mirror},
+      {"multmatrix", multmatrix},
+      {"resize", resize},
+      {"color", color},
+      {"offset", offset},
+      {"union", plain<kUnion>},
+      {"difference", plain<kDifference>},
+      {"intersection", plain<kIntersection>},
+      {"hull", checked<kHull>},
+      {"group", plain<kGroup>},
+      {"minkowski", withConvexity<kMinkowski, 0>},
+      {"render", withConvexity<kRender, 1>},
+      {"linear_extrude", linearExtrude},
+      {"rotate_extrude", rotateExtrude},
+      {"dxf_linear_extrude", dxfLinearExtrude},
+      {"dxf_rotate_extrude", dxfRotateExtrude},
+      {"projection", projection},
   };
   auto it = modules.find(name);
   return it == modules.end() ? nullptr : it->second;

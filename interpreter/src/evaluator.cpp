@@ -1277,6 +1277,7 @@ void Evaluator::instantiate(const ast::ModuleInstantiation& inst, const ContextP
       for (const CallArgument& a : args)
         if (!a.name.empty() && a.name[0] == '$') ac->set(intern(a.name), a.value, true);
       DynamicScope ds(*this, ac.get());
+      noteRootModifier(*this, inst);  // a builtin's `!` counts before it runs, as in openscad
       NodePtr node = bm(*this, inst, args, ac);
       if (node) {
         node->isRoot = inst.isRoot;

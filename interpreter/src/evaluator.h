@@ -103,7 +103,8 @@ using BuiltinModule = NodePtr (*)(Evaluator& ev, const ast::ModuleInstantiation&
 /// The builtin module with this name, or null (builtin_modules.cpp).
 BuiltinModule findBuiltinModule(const std::string& name);
 /// Warns "More than one Root Modifier (!)" at a `!` instantiation after the first one met
-/// (builtin_modules.cpp; builtins call it before they run, user modules after their body).
+/// (builtin_modules.cpp; instantiate() calls it before a builtin runs, after a user module's
+/// body).
 void noteRootModifier(Evaluator& ev, const ast::ModuleInstantiation& inst);
 
 class Evaluator {
