@@ -244,13 +244,7 @@ bool separated(const PolyMesh& a, const PolyMesh& b) {
   };
   for (const PolyMesh* m : {&a, &b}) {
     for (const auto& f : m->faces) {
-      Vec3 n{0, 0, 0};
-      for (size_t i = 0; i < f.size(); ++i) {
-        const Vec3 &p = f[i], &q = f[(i + 1) % f.size()];
-        n[0] += (p[1] - q[1]) * (p[2] + q[2]);
-        n[1] += (p[2] - q[2]) * (p[0] + q[0]);
-        n[2] += (p[0] - q[0]) * (p[1] + q[1]);
-      }
+      Vec3 n = newellNormal(f);
       double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
       if (!(len > 0)) continue;
       for (double& c : n) c /= len;
@@ -702,12 +696,8 @@ bool nearCoplanarContact(const PolyMesh& a, const PolyMesh& b) {
   auto planes = [](const PolyMesh& m, double* scale) {
     std::vector<Plane> out;
     for (const auto& f : m.faces) {
-      Plane p{{0, 0, 0}, 0, {}};
-      for (size_t i = 0; i < f.size(); ++i) {
-        const Vec3 &u = f[i], &v = f[(i + 1) % f.size()];
-        p.n[0] += (u[1] - v[1]) * (u[2] + v[2]);
-        p.n[1] += (u[2] - v[2]) * (u[0] + v[0]);
-        p.n[2] += (u[0] - v[0]) * (u[1] + v[1]);
+      Plane p{newellNormal(f), 0, {}};
+      for (const Vec3& u : f) {
         p.box.add(u);
         *scale = std::max({*scale, std::fabs(u[0]), std::fabs(u[1]), std::fabs(u[2])});
       }

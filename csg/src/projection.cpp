@@ -8,6 +8,7 @@
 #include <map>
 
 #include "clipper_ops.h"
+#include "tessellate.h"
 #include "twod.h"
 
 namespace csg {
@@ -47,16 +48,6 @@ struct PointLess {
 
 // The section by z=0 in doubles: false when a face lies in the plane or the segments do not
 // close into loops (the caller then goes through Clipper).
-// The x and y components of face f's Newell normal (the direction of its section segment).
-void newellXY(const std::vector<Vec3>& f, double* nx, double* ny) {
-  *nx = *ny = 0;
-  for (size_t i = 0; i < f.size(); ++i) {
-    const Vec3 &a = f[i], &b = f[(i + 1) % f.size()];
-    *nx += (a[1] - b[1]) * (a[2] + b[2]);
-    *ny += (a[2] - b[2]) * (a[0] + b[0]);
-  }
-}
-
 bool exactSection(const PolyMesh& mesh, Polygon2* out) {
   std::multimap<Vec2, Vec2> next;
   for (const auto& f : mesh.faces) {
@@ -64,8 +55,8 @@ bool exactSection(const PolyMesh& mesh, Polygon2* out) {
     bool allZero = true;
     for (const auto& v : f) allZero = allZero && v[2] == 0;
     if (allZero) return false;
-    double nx, ny;
-    newellXY(f, &nx, &ny);
+    const Vec3 normal = newellNormal(f);
+    const double nx = normal[0], ny = normal[1];
     std::vector<Vec2> hits;
     for (size_t i = 0; i < f.size(); ++i) {
       Vec3 a = f[i], b = f[(i + 1) % f.size()];
@@ -134,8 +125,8 @@ Polygon2 projectMesh(const PolyMesh& mesh, bool cut) {
       continue;
     }
     // Newell normal for the direction of the section segment: material on its left.
-    double nx, ny;
-    newellXY(f, &nx, &ny);
+    const Vec3 normal = newellNormal(f);
+    const double nx = normal[0], ny = normal[1];
     std::vector<IntPoint> hits;
     for (size_t i = 0; i < f.size(); ++i) {
       const Vec3 &a = f[i], &b = f[(i + 1) % f.size()];

@@ -366,7 +366,6 @@ bool makePolyhedron(const scad::Node& node, const Warn& warn, PolyMesh* out) {
 
 // ----- planar polygon triangulation (ear clipping in the dominant projection plane) -------
 
-namespace {
 Vec3 newellNormal(const std::vector<Vec3>& poly) {
   Vec3 n{0, 0, 0};
   for (size_t i = 0; i < poly.size(); ++i) {
@@ -379,6 +378,7 @@ Vec3 newellNormal(const std::vector<Vec3>& poly) {
   return n;
 }
 
+namespace {
 double cross2(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }

@@ -28,6 +28,8 @@ int cappedFragments(const scad::Node& node, double r, const Warn& warn);
 
 double determinant3(const Mat4& m);
 
+/// The Newell normal of a polygon (not normalized; twice its area in length for a planar one).
+Vec3 newellNormal(const std::vector<Vec3>& poly);
 /// Triangulates one planar polygon (indices into `poly`), keeping its orientation.
 void triangulatePolygon(const std::vector<Vec3>& poly, std::vector<std::array<int, 3>>* tris);
 /// Triangulates every face and merges identical vertices.
