@@ -97,6 +97,12 @@ struct UnitsGuard {
   ~UnitsGuard() { units -= amount; }
 };
 
+// One level of expression nesting (evalNode, evalBinaryCondition) for its lifetime.
+struct ExprDepth {
+  int& d;
+  ~ExprDepth() { --d; }
+};
+
 struct DynamicMark {
   std::vector<const Context*>& stack;
   size_t size;
@@ -528,15 +534,8 @@ bool Evaluator::evalCondition(const ast::Expr& e, const ContextPtr& c) {
 
 bool Evaluator::evalBinaryCondition(const ast::Expr& e, const ContextPtr& c) {
   // What evalNode does for these operators, followed by toBool(), without the Value between.
-  struct Depth {
-    int& d;
-    ~Depth() { --d; }
-  } depth{++exprDepth_};
-  if (exprDepth_ > kMaxExprDepth) {
-    exprDepth_ = 0;
-    log_.message(Severity::Error, "Expression nested too deeply", &e.loc);
-    throw EvalError{};
-  }
+  ExprDepth depth{++exprDepth_};
+  if (exprDepth_ > kMaxExprDepth) exprTooDeep(e.loc);
   if (e.op == ast::Op::Or)
     return evalCondition(*e.operands[0], c) || evalCondition(*e.operands[1], c);
   if (e.op == ast::Op::And)
@@ -548,16 +547,15 @@ bool Evaluator::evalBinaryCondition(const ast::Expr& e, const ContextPtr& c) {
   return binaryOp(e.op, a, b, log_, e.loc).toBool();
 }
 
+void Evaluator::exprTooDeep(const ast::Location& loc) {
+  exprDepth_ = 0;  // let the error path evaluate what it needs
+  log_.message(Severity::Error, "Expression nested too deeply", &loc);
+  throw EvalError{};
+}
+
 Value Evaluator::evalNode(const ast::Expr& e, const ContextPtr& c) {
-  struct Depth {
-    int& d;
-    ~Depth() { --d; }
-  } depth{++exprDepth_};
-  if (exprDepth_ > kMaxExprDepth) {
-    exprDepth_ = 0;  // let the error path evaluate what it needs
-    log_.message(Severity::Error, "Expression nested too deeply", &e.loc);
-    throw EvalError{};
-  }
+  ExprDepth depth{++exprDepth_};
+  if (exprDepth_ > kMaxExprDepth) exprTooDeep(e.loc);
   using K = ast::ExprKind;
   switch (e.kind) {
     case K::Undef:

@@ -219,6 +219,8 @@ class Evaluator {
 
   /// eval() of everything but the inline leaves.
   Value evalNode(const ast::Expr& e, const ContextPtr& c);
+  /// "Expression nested too deeply": reports it and throws (past kMaxExprDepth levels).
+  [[noreturn]] __attribute__((noinline, cold)) void exprTooDeep(const ast::Location& loc);
   /// The bound value of a plain (not `$`) variable reference, without copying it; null when
   /// `e` is not one or the variable is unbound (then eval() gives the warning).
   __attribute__((always_inline)) const Value* lookupRef(const ast::Expr& e, const Context* c) {
