@@ -266,11 +266,13 @@ bool mayTouch(const Geometry& a, const Geometry& b, const BBox3& ba, const BBox3
   return true;
 }
 
-/// Splits `items` (indices into `geos`) into groups that need no exact operation among
+/// Splits `geos` (with their boxes) into groups that need no exact operation among
 /// themselves: polygon soups whose (widened) boxes are pairwise disjoint are concatenated into
 /// one soup, which is exactly their union; exact solids stay alone. Greedy, largest first.
 std::vector<Geometry> disjointGroups(Evaluator& ev, const std::vector<Geometry>& geos,
-                                     const std::vector<BBox3>& boxes, std::vector<size_t> items) {
+                                     const std::vector<BBox3>& boxes) {
+  std::vector<size_t> items(geos.size());
+  for (size_t i = 0; i < items.size(); ++i) items[i] = i;
   std::stable_sort(items.begin(), items.end(), [&](size_t a, size_t b) {
     return facetsOf(ev, geos[a]) > facetsOf(ev, geos[b]);
   });
@@ -317,9 +319,9 @@ std::vector<Geometry> disjointGroups(Evaluator& ev, const std::vector<Geometry>&
 /// first concatenated (disjointGroups), the groups then go through the backend smallest
 /// first, as OpenSCAD 2021.01 orders its unions.
 Geometry unionCluster(Evaluator& ev, const std::vector<Geometry>& geos,
-                      const std::vector<BBox3>& boxes, const std::vector<size_t>& items) {
-  if (items.size() == 1) return geos[items[0]];
-  std::vector<Geometry> groups = disjointGroups(ev, geos, boxes, items);
+                      const std::vector<BBox3>& boxes) {
+  if (geos.size() == 1) return geos[0];
+  std::vector<Geometry> groups = disjointGroups(ev, geos, boxes);
   if (groups.size() == 1) return groups[0];
   using Item = std::pair<size_t, SolidPtr>;
   auto cmp = [](const Item& a, const Item& b) { return a.first > b.first; };
@@ -412,13 +414,11 @@ Geometry joinParts(Evaluator& ev, const std::vector<Part>& input, bool final, Me
     }
     std::vector<Geometry> geos;
     std::vector<BBox3> gboxes;
-    std::vector<size_t> items;
     for (size_t i : kv.second) {
-      items.push_back(geos.size());
       geos.push_back(materialize(ev, parts[i]));
       gboxes.push_back(boxes[i]);
     }
-    Geometry u = unionCluster(ev, geos, gboxes, items);
+    Geometry u = unionCluster(ev, geos, gboxes);
     if (ev.failed) return Geometry::empty();
     if (final) {
       appendTriangles(ev, Part{u, {}}, finalMesh);
@@ -481,12 +481,8 @@ Geometry difference3D(Evaluator& ev, const std::vector<Geometry>& parts) {
   // A - B1 - B2 = A - (B1 u B2): cutters whose boxes are pairwise disjoint are subtracted in
   // one step (their soups concatenated), so the minuend is rebuilt once per group.
   std::vector<BBox3> boxes;
-  std::vector<size_t> items;
-  for (size_t i = 0; i < cutters.size(); ++i) {
-    items.push_back(i);
-    boxes.push_back(partBox(ev, Part{cutters[i], {}}));
-  }
-  for (const auto& c : disjointGroups(ev, cutters, boxes, items)) {
+  for (const auto& c : cutters) boxes.push_back(partBox(ev, Part{c, {}}));
+  for (const auto& c : disjointGroups(ev, cutters, boxes)) {
     SolidPtr s = solidOf(ev, c);
     if (!s) return Geometry::empty();
     acc = ev.backend->apply(BoolOp::Difference, acc, s);
