@@ -373,11 +373,13 @@ void appendTriangles(Evaluator& ev, const Part& p, Mesh* out) {
 }
 
 /// The union of `input`. Parts are clustered by box overlap (touching counts): only parts
-/// inside a cluster need an exact union. With `final` set (the top level: nothing but export
-/// follows) each cluster's triangles go straight into `finalMesh`, transformed in doubles;
-/// otherwise clusters of soups are concatenated and exact ones joined pairwise.
-Geometry joinParts(Evaluator& ev, const std::vector<Part>& input, bool final, Mesh* finalMesh,
-                   bool* any) {
+/// inside a cluster need an exact union. With `finalMesh` given (the top level: nothing but
+/// export follows) each cluster's triangles go straight into it, transformed in doubles, and
+/// `any` tells whether there was a 3D part; otherwise clusters of soups are concatenated and
+/// exact ones joined pairwise.
+Geometry joinParts(Evaluator& ev, const std::vector<Part>& input, Mesh* finalMesh = nullptr,
+                   bool* any = nullptr) {
+  const bool final = finalMesh != nullptr;
   std::vector<Part> parts;
   for (const auto& p : input) {
     if (p.g.is3D()) parts.push_back(p);
@@ -462,7 +464,7 @@ Geometry joinParts(Evaluator& ev, const std::vector<Part>& input, bool final, Me
 Geometry unionAll(Evaluator& ev, const std::vector<Geometry>& input) {
   std::vector<Part> parts;
   for (const auto& g : input) parts.push_back(Part{g, {}});
-  return joinParts(ev, parts, false, nullptr, nullptr);
+  return joinParts(ev, parts);
 }
 
 namespace {
@@ -813,7 +815,7 @@ Geometry evaluatePushed(Evaluator& ev, const scad::Node& node, const std::vector
     if (!c) continue;
     std::vector<Part> parts;
     collectParts(ev, *c, chain, &parts);
-    kids.push_back(joinParts(ev, parts, false, nullptr, nullptr));
+    kids.push_back(joinParts(ev, parts));
     if (ev.failed) return Geometry::empty();
   }
   if (node.name == "difference") return difference3D(ev, kids);
@@ -866,7 +868,7 @@ Geometry evaluateUncached(Evaluator& ev, const scad::Node& node) {
     for (const auto& c : node.children) {
       if (c) collectParts(ev, *c, chain, &parts);
     }
-    return joinParts(ev, parts, false, nullptr, nullptr);
+    return joinParts(ev, parts);
   }
   std::vector<Geometry> kids = evaluateChildren(ev, node);
   int dim = 0;
@@ -970,7 +972,7 @@ RenderResult render(const scad::Node& root, const DiagnosticSink& sink,
     std::vector<Part> parts;
     collectParts(ev, root, {}, &parts);
     bool any = false;
-    joinParts(ev, parts, true, &r.mesh, &any);
+    joinParts(ev, parts, &r.mesh, &any);
     if (ev.failed) {
       r = RenderResult();
       r.status = 1;
@@ -978,7 +980,6 @@ RenderResult render(const scad::Node& root, const DiagnosticSink& sink,
       return r;
     }
     r.dimension = any ? 3 : 0;
-    if (!any) r.mesh = Mesh();
     return r;
   }
   Geometry g = evaluateNode(ev, root);
