@@ -571,15 +571,9 @@ Value Evaluator::evalNode(const ast::Expr& e, const ContextPtr& c) {
       literals_.emplace(&e, v);
       return v;
     }
-    case K::Identifier: {
-      Sym s = sym(e);
-      if (!dollar_[s]) {
-        for (const Context* p = c.get(); p; p = p->parent.get())
-          for (const Binding& b : p->vars)
-            if (b.sym == s) return b.value;
-      }
-      return lookupVariable(s, *c, e.loc);
-    }
+    case K::Identifier:
+      // eval() found no lexical binding of a plain name: a `$` name, or an unknown one.
+      return lookupVariable(sym(e), *c, e.loc);
     case K::Vector:
       return evalVector(e, c);
     case K::Range: {

@@ -161,13 +161,7 @@ class Evaluator {
   Value eval(const ast::Expr& e, const ContextPtr& c) {
     // Leaves inline: numbers and variables found lexically (most evaluations are these).
     if (e.kind == ast::ExprKind::Number) return Value(e.number);
-    if (e.kind == ast::ExprKind::Identifier) {
-      Sym s = sym(e);
-      if (!dollar_[s])
-        for (const Context* p = c.get(); p; p = p->parent.get())
-          for (const Binding& b : p->vars)
-            if (b.sym == s) return b.value;
-    }
+    if (const Value* v = lookupRef(e, c.get())) return *v;
     return evalNode(e, c);
   }
 
