@@ -58,20 +58,21 @@ TEST(ValuePool, BlocksAreUsableMemory) {
   }
 }
 
+// The block a new thread gets for `size` (and frees again before it ends).
+void* blockOnNewThread(size_t size) {
+  void* block = nullptr;
+  std::thread([&] {
+    block = pool::allocate(size);
+    pool::release(block, size);
+  }).join();
+  return block;
+}
+
 TEST(ValuePool, ListsOfAThreadThatEndedGoToTheNextThread) {
   // A size class nothing else in this test program uses.
   const size_t size = 3000;
-  void* freed = nullptr;
-  std::thread([&] {
-    freed = pool::allocate(size);
-    pool::release(freed, size);
-  }).join();
-  void* reused = nullptr;
-  std::thread([&] {
-    reused = pool::allocate(size);
-    pool::release(reused, size);
-  }).join();
-  EXPECT_EQ(freed, reused);
+  void* freed = blockOnNewThread(size);
+  EXPECT_EQ(freed, blockOnNewThread(size));
 }
 
 // Frees its block in a thread_local destructor that runs after the pool's hand-over (it was
@@ -93,12 +94,7 @@ TEST(ValuePool, BlocksFreedAfterTheHandOverAreKept) {
     holder.block = pool::allocate(size);
     late = holder.block;
   }).join();
-  void* reused = nullptr;
-  std::thread([&] {
-    reused = pool::allocate(size);
-    pool::release(reused, size);
-  }).join();
-  EXPECT_EQ(late, reused);
+  EXPECT_EQ(late, blockOnNewThread(size));
 }
 
 TEST(ValuePool, ValuesMadeOnOneThreadDieOnAnother) {
