@@ -29,6 +29,8 @@ class Evaluator {
   std::unordered_map<std::string, int> useCount;
   /// Memo of pure3D().
   std::unordered_map<const scad::Node*, bool> pure;
+  /// Memo of safeToPush() (a multmatrix node's own matrix).
+  std::unordered_map<const scad::Node*, bool> safe;
 
   const std::string& key(const scad::Node& n);
 };
@@ -775,6 +777,18 @@ bool safeToPush(Evaluator& ev, const scad::Node& node, const Mat4& m) {
   return true;
 }
 
+/// A multmatrix whose matrix `m` is pushed down into its children: a pushableMatrix that is a
+/// translation or safeToPush (memoized: collectParts and evaluateUncached both ask).
+bool pushesDown(Evaluator& ev, const scad::Node& node, Mat4* m) {
+  if (!pushableMatrix(node, m)) return false;
+  if (isTranslation(*m)) return true;
+  auto it = ev.safe.find(&node);
+  if (it != ev.safe.end()) return it->second;
+  bool ok = safeToPush(ev, node, *m);
+  ev.safe[&node] = ok;
+  return ok;
+}
+
 /// The parts whose union is `node` transformed by `chain` (a pure3D subtree).
 void collectParts(Evaluator& ev, const scad::Node& node, const std::vector<Mat4>& chain,
                   std::vector<Part>* out) {
@@ -791,7 +805,7 @@ void collectParts(Evaluator& ev, const scad::Node& node, const std::vector<Mat4>
     return;
   }
   Mat4 m;
-  if (pushableMatrix(node, &m) && (isTranslation(m) || safeToPush(ev, node, m))) {
+  if (pushesDown(ev, node, &m)) {
     std::vector<Mat4> inner = chain;
     inner.push_back(m);
     for (const auto& c : node.children) {
@@ -856,12 +870,11 @@ Geometry evaluateUncached(Evaluator& ev, const scad::Node& node) {
   if (is2DNodeName(name)) return evaluate2D(ev, node);
 
   // Unions and transforms of 3D-only subtrees: one flattened union with the transforms
-  // pushed down (see collectParts).
+  // pushed down (see collectParts). pure3D first: it is cheap, safeToPush is not.
   Mat4 pushed;
   bool isMatrix = name == "multmatrix";
-  if ((unionLike(name) || (isMatrix && pushableMatrix(node, &pushed) &&
-                           (isTranslation(pushed) || safeToPush(ev, node, pushed)))) &&
-      pure3D(ev, node)) {
+  if ((unionLike(name) || isMatrix) && pure3D(ev, node) &&
+      (!isMatrix || pushesDown(ev, node, &pushed))) {
     std::vector<Mat4> chain;
     if (isMatrix) chain.push_back(pushed);
     std::vector<Part> parts;
