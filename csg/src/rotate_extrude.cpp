@@ -57,11 +57,10 @@ bool rotateExtrude(const Polygon2& poly, const RotateExtrudeParams& p, PolyMesh*
   const int rings = full ? fragments : fragments + 1;
 
   // Outer outlines counter-clockwise, holes clockwise (in the profile's own x/y).
-  Polygon2 profile = orientedOutlines(poly);
-  std::vector<std::vector<Vec2>> outlines;
-  for (Outline2& o : profile.outlines) outlines.push_back(std::move(o.points));
+  const Polygon2 profile = orientedOutlines(poly);
 
-  for (const auto& o : outlines) {
+  for (const Outline2& outline : profile.outlines) {
+    const std::vector<Vec2>& o = outline.points;
     std::vector<std::vector<Vec3>> ring(rings, std::vector<Vec3>(o.size()));
     for (int j = 0; j < rings; ++j)
       for (size_t i = 0; i < o.size(); ++i) ring[j][i] = onRing(o[i], ringAngle(j));
@@ -84,7 +83,8 @@ bool rotateExtrude(const Polygon2& poly, const RotateExtrudeParams& p, PolyMesh*
 
   if (!full) {
     Polygon2 oriented;
-    for (const auto& o : outlines) {
+    for (const Outline2& outline : profile.outlines) {
+      const std::vector<Vec2>& o = outline.points;
       double a = 0;
       for (size_t i = 0; i < o.size(); ++i)
         a += o[i][0] * o[(i + 1) % o.size()][1] - o[(i + 1) % o.size()][0] * o[i][1];
