@@ -918,19 +918,18 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
   const ast::Expr& callee = *e.operands[0];
   if (callee.kind == ast::ExprKind::Identifier) {
     Sym s = sym(callee);
-    if (maybeVariable(s) && !dollar_[s]) {
-      // The function value stays in its binding for the whole call (bindings are not
-      // rebound while an expression that reads them is being evaluated).
+    if (maybeVariable(s)) {
+      // A plain name's function value stays in its binding for the whole call (bindings are
+      // not rebound while an expression that reads them is being evaluated); a `$` name's is
+      // copied out of the dynamic scope.
+      Value copied;
       const Value* var = lookupRef(callee, c.get());
+      if (dollar_[s]) {
+        copied = lookupVariable(s, *c, callee.loc, true);
+        var = &copied;
+      }
       if (var && var->isFunction()) {
         const FunctionValue& f = var->function();
-        return callFunction(callee.text, s, f.literal->args, f.literal->operands[0].get(),
-                            f.closure, e, c, e.loc);
-      }
-    } else if (maybeVariable(s)) {
-      Value var = lookupVariable(s, *c, callee.loc, true);
-      if (var.isFunction()) {
-        const FunctionValue& f = var.function();
         return callFunction(callee.text, s, f.literal->args, f.literal->operands[0].get(),
                             f.closure, e, c, e.loc);
       }
