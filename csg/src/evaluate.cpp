@@ -182,6 +182,17 @@ Geometry transform3D(Evaluator& ev, const Geometry& g, const Mat4& m) {
   return Geometry::of(std::move(out));
 }
 
+/// `b` widened on each axis by a relative 1e-9 of its coordinates (far above the rounding of
+/// transformed doubles) plus `extra`.
+BBox3 widened(BBox3 b, double extra) {
+  for (int k = 0; k < 3; ++k) {
+    double slack = 1e-9 * (std::fabs(b.min[k]) + std::fabs(b.max[k]) + 1) + extra;
+    b.min[k] -= slack;
+    b.max[k] += slack;
+  }
+  return b;
+}
+
 /// World bounds of a part: the box corners through each transform in turn (a conservative
 /// box), widened by a relative 1e-9 and by kGridGap, so neither rounding nor the grid the
 /// Nef backend puts vertices on can make touching parts look disjoint.
@@ -198,12 +209,7 @@ BBox3 partBox(Evaluator& ev, const Part& p) {
     }
     b = t;
   }
-  for (int k = 0; k < 3; ++k) {
-    double slack = 1e-9 * (std::fabs(b.min[k]) + std::fabs(b.max[k]) + 1) + kGridGap;
-    b.min[k] -= slack;
-    b.max[k] += slack;
-  }
-  return b;
+  return widened(b, kGridGap);
 }
 
 /// The part with its transforms applied, innermost first (transform3D).
@@ -761,13 +767,7 @@ bool safeToPush(Evaluator& ev, const scad::Node& node, const Mat4& m) {
   }
   std::vector<BBox3> boxes;
   for (const auto& l : leaves) {
-    BBox3 b = bboxOf(l);
-    for (int k = 0; k < 3; ++k) {
-      double slack = 1e-9 * (std::fabs(b.min[k]) + std::fabs(b.max[k]) + 1);
-      b.min[k] -= slack;
-      b.max[k] += slack;
-    }
-    boxes.push_back(b);
+    boxes.push_back(widened(bboxOf(l), 0));
   }
   for (size_t i = 0; i < leaves.size(); ++i) {
     for (size_t j = i + 1; j < leaves.size(); ++j) {
