@@ -144,10 +144,6 @@ std::vector<std::string> libraryPathFromEnvironment() {
   return dirs;
 }
 
-}  // namespace scad::ast
-
-namespace scad::ast {
-
 const char* opSymbol(Op op) {
   switch (op) {
     case Op::Not:
