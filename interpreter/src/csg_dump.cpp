@@ -28,10 +28,10 @@ void appendDumpNumber(std::string& out, double d) {
 }
 
 // How a parameter's values print. By default strings are quoted with escapes and numbers
-// print as a stream prints them; multmatrix's matrix prints in the echo format ("1e-7", no
-// "-0"). text()'s strings print as they are between quotes; polygon
-// and polyhedron point and face lists, which openscad keeps as the values given, print like
-// that and with numbers in the echo format ("1e-7"). resize prints its vectors without spaces.
+// print as a stream prints them. rawStrings: between quotes as they are (text(); polygon and
+// polyhedron lists, which openscad keeps as the values given). echoNumbers: the echo format
+// ("1e-7", no "-0"; multmatrix's matrix, polygon and polyhedron lists). compact: vectors
+// without spaces (resize).
 struct Style {
   bool rawStrings = false, echoNumbers = false, compact = false;
 };
