@@ -919,16 +919,16 @@ Value Evaluator::evalCall(const ast::Expr& e, const ContextPtr& c) {
   if (callee.kind == ast::ExprKind::Identifier) {
     Sym s = sym(callee);
     if (maybeVariable(s)) {
-      // A plain name's function value stays in its binding for the whole call (bindings are
-      // not rebound while an expression that reads them is being evaluated); a `$` name's is
-      // copied out of the dynamic scope.
-      Value copied;
-      const Value* var = lookupRef(callee, c.get());
       if (dollar_[s]) {
-        copied = lookupVariable(s, *c, callee.loc, true);
-        var = &copied;
-      }
-      if (var && var->isFunction()) {
+        // openscad 2021.01 does not call a function value held in a `$` variable (a `$` name
+        // that holds anything else falls through to the function definitions)
+        if (lookupVariable(s, *c, callee.loc, true).isFunction()) {
+          log_.warning("Can't call function on dynamically scoped variable", e.loc);
+          return Value();
+        }
+      } else if (const Value* var = lookupRef(callee, c.get()); var && var->isFunction()) {
+        // the function value stays in its binding for the whole call (bindings are not
+        // rebound while an expression that reads them is being evaluated)
         const FunctionValue& f = var->function();
         return callFunction(callee.text, s, f.literal->args, f.literal->operands[0].get(),
                             f.closure, e, c, e.loc);
